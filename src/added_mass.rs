@@ -1,0 +1,161 @@
+//! Water-added mass per unit area of a simply-supported plate mode: Greenspon (1961), Eq. (26),
+//! and the paper's improved summation form, Eq. (28).
+//!
+//! ```text
+//! Mf_mn  = ½ ρw b f(a/b) A_mn²,              A_mn² = 64/(m² n² π⁴)           (26), (27)
+//! M'f_mn = ½ ρw b f(a/b) Σ_{j=1,3,…} 64/(m n j² π⁴)    (J odd terms, 6 by default)   (28)
+//! f(r)   = 1.5 r³ − 3.12 r² + 2.6 r + 0.0098,  0 < r ≤ 1 (a ≤ b)
+//! ```
+//! For a > b the formula is applied by symmetry with the roles of the sides exchanged:
+//! b → min(a, b), r → min(a, b)/max(a, b); A_mn is symmetric in m, n, so nothing else changes.
+//! Even modes have A_mn = 0 and no added mass; only odd modes are used by the bi-symmetric model.
+
+use crate::fluid::Fluid;
+use crate::interpretation::{AspectCorrection, ImprovedModeFactor, Reading};
+use std::f64::consts::PI;
+
+/// Which added-mass formula a plate uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AddedMassModel {
+    /// Greenspon (1961), Eq. (26).
+    Greenspon,
+    /// The paper's Eq. (28) with `terms` odd j values (the paper uses 6: j = 1, 3, …, 11).
+    Improved { terms: u32 },
+}
+
+impl AddedMassModel {
+    pub const PAPER_IMPROVED: AddedMassModel = AddedMassModel::Improved { terms: 6 };
+
+    pub fn label(&self) -> String {
+        match self {
+            AddedMassModel::Greenspon => "Greenspon Eq. (26)".into(),
+            AddedMassModel::Improved { terms } => format!("improved Eq. (28), J = {terms}"),
+        }
+    }
+}
+
+/// Greenspon's aspect correction f(r) for r = short side / long side in (0, 1].
+pub fn aspect_correction(ratio: f64, reading: AspectCorrection) -> f64 {
+    let poly = |r: f64| 1.5 * r.powi(3) - 3.12 * r * r + 2.6 * r + 0.0098;
+    match reading {
+        AspectCorrection::AsPrinted => poly(ratio),
+        AspectCorrection::NormalizedToUnitSquare => poly(ratio) / poly(1.0),
+    }
+}
+
+/// Σ_{j odd, J terms} 1/j².
+pub fn odd_inverse_square_sum(terms: u32) -> f64 {
+    (0..terms).map(|k| 1.0 / ((2 * k + 1) as f64).powi(2)).sum()
+}
+
+/// Areal water-added mass of mode (m, n) [kg/m²], Eq. (26) or (28).
+pub fn areal_added_mass_kg_per_m2(
+    fluid: &Fluid,
+    length_x_m: f64,
+    length_y_m: f64,
+    m: u32,
+    n: u32,
+    model: AddedMassModel,
+    reading: &Reading,
+) -> f64 {
+    if m % 2 == 0 || n % 2 == 0 {
+        return 0.0;
+    }
+    let short = length_x_m.min(length_y_m);
+    let long = length_x_m.max(length_y_m);
+    let prefactor = 0.5 * fluid.density_kg_per_m3 * short * aspect_correction(short / long, reading.aspect_correction);
+    let (mf, nf) = (m as f64, n as f64);
+    let shape = match model {
+        AddedMassModel::Greenspon => 64.0 / (mf * mf * nf * nf * PI.powi(4)),
+        AddedMassModel::Improved { terms } => {
+            let index = match reading.improved_mode_factor {
+                ImprovedModeFactor::AsPrinted => mf * nf,
+                ImprovedModeFactor::SquaredLikeEq27 => mf * mf * nf * nf,
+            };
+            64.0 / (index * PI.powi(4)) * odd_inverse_square_sum(terms)
+        }
+    };
+    prefactor * shape
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interpretation::TwistCoupling;
+
+    const AS_PRINTED: Reading = Reading {
+        twist_coupling: TwistCoupling::AsPrinted,
+        aspect_correction: AspectCorrection::AsPrinted,
+        improved_mode_factor: ImprovedModeFactor::AsPrinted,
+    };
+
+    #[test]
+    fn greenspon_square_plate_by_hand() {
+        // a = b = 0.1 m, ρw = 1025: ½·1025·0.1·0.9898·64/π⁴ = 33.33 kg/m² (hand calculation).
+        let mf = areal_added_mass_kg_per_m2(
+            &Fluid::SEA_WATER,
+            0.1,
+            0.1,
+            1,
+            1,
+            AddedMassModel::Greenspon,
+            &AS_PRINTED,
+        );
+        let by_hand = 0.5 * 1025.0 * 0.1 * 0.9898 * 64.0 / PI.powi(4);
+        assert!((mf - by_hand).abs() < 1e-12 * by_hand);
+        assert!((mf - 33.33).abs() < 0.01);
+    }
+
+    #[test]
+    fn improved_equals_greenspon_times_partial_sum_for_fundamental() {
+        let args = |model| {
+            areal_added_mass_kg_per_m2(
+                &Fluid::SEA_WATER,
+                0.4,
+                0.4,
+                1,
+                1,
+                model,
+                &Reading::default(),
+            )
+        };
+        let ratio = args(AddedMassModel::PAPER_IMPROVED) / args(AddedMassModel::Greenspon);
+        // 1 + 1/9 + 1/25 + 1/49 + 1/81 + 1/121
+        assert!((ratio - 1.192_129_5).abs() < 1e-6);
+        // The infinite sum is π²/8: the 6-term value is within 3.5 % of it.
+        assert!((odd_inverse_square_sum(100_000) - PI * PI / 8.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn aspect_ratio_is_symmetric_in_sides_and_bounded() {
+        let f = |a, b| {
+            areal_added_mass_kg_per_m2(
+                &Fluid::SEA_WATER,
+                a,
+                b,
+                3,
+                1,
+                AddedMassModel::Greenspon,
+                &AS_PRINTED,
+            )
+        };
+        assert!((f(0.1, 0.3) - f(0.3, 0.1)).abs() < 1e-14);
+        for k in 1..=100 {
+            let r = k as f64 / 100.0;
+            let c = aspect_correction(r, AspectCorrection::AsPrinted);
+            assert!(c > 0.0 && c <= 1.0, "f({r}) = {c}");
+        }
+        assert_eq!(
+            areal_added_mass_kg_per_m2(
+                &Fluid::SEA_WATER,
+                0.1,
+                0.1,
+                2,
+                1,
+                AddedMassModel::Greenspon,
+                &AS_PRINTED,
+            ),
+            0.0
+        );
+    }
+}

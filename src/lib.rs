@@ -1,0 +1,19 @@
+//! # undex-daa
+//!
+//! The closed-form DAA1 model of plates hit by a far-field underwater explosion, after the
+//! paper bundled with this project (`reference/README.md` names it): incident waves, the
+//! spring-supported rigid plate and the simply-supported FSDT plate coupled to DAA1, Greenspon
+//! and improved added mass, Taylor (1941), the two-step approach, and the validation harness
+//! that confronts every model with the paper's printed evidence.
+//!
+//! SI units throughout; every public quantity carries its unit in its name.
+
+pub mod added_mass;
+pub mod fluid;
+pub mod incident;
+pub mod interpretation;
+pub mod laminate;
+pub mod navier;
+pub mod paper;
+pub mod plate;
+pub mod similitude;

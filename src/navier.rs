@@ -1,0 +1,104 @@
+//! Navier modal stiffness of a simply-supported FSDT plate, Appendix A, Eqs. (A1)–(A7).
+//!
+//! ```text
+//! Kmn = K11 + (2 K12 K23 K13 − K12² K33 − K13² K22) / (K22 K33 − K23²)      (A1)
+//! K11 = A44 (nπ/b)² + A55 (mπ/a)²                                           (A2)
+//! K12 = A55 (mπ/a)      K13 = A44 (nπ/b)                                    (A3), (A4)
+//! K22 = D11 (mπ/a)² + D66 (nπ/b)² + A55                                     (A5)
+//! K23 = (mnπ²/ab)(D11 + D66)   as printed; Reddy (2004): (D12 + D66)         (A6)
+//! K33 = D22 (nπ/b)² + D66 (mπ/a)² + A44                                     (A7)
+//! ```
+//! (A1) is the static condensation of the rotations Ψx, Ψy out of the 3×3 FSDT system (no
+//! rotatory inertia); Kmn is a stiffness per unit area [N/m³], so ωmn = √(Kmn/ms), Eq. (18).
+//! The printed (A6) is evaluated as an interpretation; Table 3 supports the D12 reading.
+
+use crate::interpretation::TwistCoupling;
+use crate::laminate::SectionStiffness;
+use std::f64::consts::PI;
+
+/// The 3×3 FSDT Navier stiffness of mode (m, n), rows (W, Ψx, Ψy).
+pub fn navier_matrix(
+    s: &SectionStiffness,
+    length_x_m: f64,
+    length_y_m: f64,
+    m: u32,
+    n: u32,
+    coupling: TwistCoupling,
+) -> [[f64; 3]; 3] {
+    let alpha = m as f64 * PI / length_x_m;
+    let beta = n as f64 * PI / length_y_m;
+    let k11 = s.a44_n_per_m * beta * beta + s.a55_n_per_m * alpha * alpha;
+    let k12 = s.a55_n_per_m * alpha;
+    let k13 = s.a44_n_per_m * beta;
+    let k22 = s.d11_n_m * alpha * alpha + s.d66_n_m * beta * beta + s.a55_n_per_m;
+    let d_couple = match coupling {
+        TwistCoupling::AsPrinted => s.d11_n_m,
+        TwistCoupling::Reddy => s.d12_n_m,
+    };
+    let k23 = alpha * beta * (d_couple + s.d66_n_m);
+    let k33 = s.d22_n_m * beta * beta + s.d66_n_m * alpha * alpha + s.a44_n_per_m;
+    [[k11, k12, k13], [k12, k22, k23], [k13, k23, k33]]
+}
+
+/// Modal stiffness per unit area Kmn [N/m³], Eq. (A1).
+pub fn modal_stiffness_n_per_m3(
+    s: &SectionStiffness,
+    length_x_m: f64,
+    length_y_m: f64,
+    m: u32,
+    n: u32,
+    coupling: TwistCoupling,
+) -> f64 {
+    let k = navier_matrix(s, length_x_m, length_y_m, m, n, coupling);
+    let (k11, k12, k13, k22, k23, k33) = (k[0][0], k[0][1], k[0][2], k[1][1], k[1][2], k[2][2]);
+    k11 + (2.0 * k12 * k23 * k13 - k12 * k12 * k33 - k13 * k13 * k22) / (k22 * k33 - k23 * k23)
+}
+
+/// Modal rotation amplitudes (Ψx, Ψy) per unit deflection amplitude Wmn, from the two rotation
+/// rows of the Navier system (quasi-static rotations, no rotatory inertia, Sec. 2.2).
+pub fn rotations_per_deflection(k: &[[f64; 3]; 3]) -> (f64, f64) {
+    // [K22 K23; K23 K33] (Ψx, Ψy) = −(K12, K13) W
+    let det = k[1][1] * k[2][2] - k[1][2] * k[1][2];
+    let px = -(k[2][2] * k[0][1] - k[1][2] * k[0][2]) / det;
+    let py = -(k[1][1] * k[0][2] - k[1][2] * k[0][1]) / det;
+    (px, py)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::laminate::Laminate;
+
+    #[test]
+    fn thin_isotropic_plate_tends_to_classical_frequency() {
+        // Classical plate: ω = π²(m²/a² + n²/b²)·√(D/ms). FSDT tends to it as h/a → 0.
+        let (e, nu, h, rho, a, b) = (200e9, 0.3, 1e-4, 7800.0, 1.0, 0.7);
+        let s = Laminate::isotropic(e, nu, h).section_stiffness(5.0 / 6.0);
+        let ms = rho * h;
+        let d = e * h.powi(3) / (12.0 * (1.0 - nu * nu));
+        for (m, n) in [(1, 1), (1, 3), (3, 1), (3, 3)] {
+            let k = modal_stiffness_n_per_m3(&s, a, b, m, n, TwistCoupling::Reddy);
+            let omega = (k / ms).sqrt();
+            let classical = PI * PI * ((m * m) as f64 / (a * a) + (n * n) as f64 / (b * b)) * (d / ms).sqrt();
+            assert!((omega / classical - 1.0).abs() < 1e-6, "mode ({m},{n})");
+        }
+    }
+
+    #[test]
+    fn static_condensation_equals_schur_complement_by_elimination() {
+        let s = Laminate::isotropic(200e9, 0.3, 5.76e-3).section_stiffness(5.0 / 6.0);
+        let k = navier_matrix(&s, 0.1, 0.13, 3, 1, TwistCoupling::Reddy);
+        let (px, py) = rotations_per_deflection(&k);
+        let by_elimination = k[0][0] + k[0][1] * px + k[0][2] * py;
+        let kmn = modal_stiffness_n_per_m3(&s, 0.1, 0.13, 3, 1, TwistCoupling::Reddy);
+        assert!((by_elimination / kmn - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn square_isotropic_plate_is_symmetric_in_mode_indices() {
+        let s = Laminate::isotropic(200e9, 0.3, 5.76e-3).section_stiffness(5.0 / 6.0);
+        let k13 = modal_stiffness_n_per_m3(&s, 0.1, 0.1, 1, 3, TwistCoupling::Reddy);
+        let k31 = modal_stiffness_n_per_m3(&s, 0.1, 0.1, 3, 1, TwistCoupling::Reddy);
+        assert!((k13 / k31 - 1.0).abs() < 1e-12);
+    }
+}
