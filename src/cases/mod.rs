@@ -1,0 +1,133 @@
+//! Paper cases: each declares its inputs, its reference values with provenance and the
+//! tolerance of each, in one module named after its source, and returns a [`CaseOutput`] that
+//! the report, the CLI and the tests all consume.
+
+pub mod table3;
+pub mod table4;
+
+use crate::compare::CheckRecord;
+use crate::error::HarnessError;
+use crate::numfmt::sig;
+use crate::reference::ReferenceStore;
+
+/// One evaluated alternative reading of an ambiguous passage.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReadingScore {
+    pub label: String,
+    /// Root-mean-square relative error against the paper's printed values.
+    pub rms_rel_error: f64,
+    pub max_rel_error: f64,
+}
+
+/// An ambiguity, its alternative readings, and which one the evidence supports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Interpretation {
+    pub question: String,
+    pub evidence: String,
+    pub readings: Vec<ReadingScore>,
+    /// Index of the reading the model gates on (the library default).
+    pub gated: usize,
+}
+
+impl Interpretation {
+    /// Index of the best-supported reading (smallest RMS error).
+    pub fn supported(&self) -> usize {
+        self.readings
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.rms_rel_error.total_cmp(&b.1.rms_rel_error))
+            .map_or(0, |(i, _)| i)
+    }
+}
+
+/// An SVG figure of a case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub file_name: String,
+    pub caption: String,
+    pub svg: String,
+}
+
+/// Everything a case produces.
+#[derive(Debug, Clone, Default)]
+pub struct CaseOutput {
+    pub name: String,
+    pub title: String,
+    /// What the case reproduces, one paragraph.
+    pub reproduces: String,
+    pub checks: Vec<CheckRecord>,
+    /// Extra Markdown sections: (heading, body).
+    pub sections: Vec<(String, String)>,
+    pub interpretations: Vec<Interpretation>,
+    pub figures: Vec<Figure>,
+    pub notes: Vec<String>,
+}
+
+impl CaseOutput {
+    /// The small, deterministic summary kept as a golden snapshot: each check's computed value
+    /// to 4 significant digits and its status, and each interpretation's supported reading.
+    pub fn golden_summary(&self) -> String {
+        let mut out = format!("case: {}\n", self.name);
+        for i in &self.interpretations {
+            out.push_str(&format!(
+                "reading [{}]: supported = {}\n",
+                i.question,
+                i.readings[i.supported()].label
+            ));
+        }
+        for r in &self.checks {
+            out.push_str(&format!(
+                "{} = {} {} [{}]\n",
+                r.check.name,
+                sig(r.check.computed, 4),
+                r.check.unit,
+                r.status.label()
+            ));
+        }
+        out
+    }
+}
+
+/// A registered case.
+pub struct Case {
+    pub name: &'static str,
+    pub title: &'static str,
+    pub run: fn(&ReferenceStore) -> Result<CaseOutput, HarnessError>,
+}
+
+/// Every case `validate` runs, in report order.
+pub fn registry() -> Vec<Case> {
+    vec![
+        Case {
+            name: table3::NAME,
+            title: table3::TITLE,
+            run: table3::run,
+        },
+        Case {
+            name: table4::NAME,
+            title: table4::TITLE,
+            run: table4::run,
+        },
+    ]
+}
+
+/// Look a case up by name.
+pub fn find(name: &str) -> Result<Case, HarnessError> {
+    let cases = registry();
+    let known = cases.iter().map(|c| c.name).collect::<Vec<_>>().join(", ");
+    cases
+        .into_iter()
+        .find(|c| c.name == name)
+        .ok_or(HarnessError::UnknownCase {
+            name: name.to_string(),
+            known,
+        })
+}
+
+/// Root-mean-square and maximum of relative errors.
+pub fn rms_and_max(rel_errors: &[f64]) -> (f64, f64) {
+    let n = rel_errors.len().max(1) as f64;
+    let rms = (rel_errors.iter().map(|e| e * e).sum::<f64>() / n).sqrt();
+    let max = rel_errors.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+    (rms, max)
+}

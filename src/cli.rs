@@ -1,0 +1,142 @@
+//! Command-line interface: `validate`, `list`, `run`, `modes`, `simulate`.
+
+use crate::cases::{self, CaseOutput};
+use crate::error::HarnessError;
+use crate::numfmt::sig;
+use crate::plate::mode_frequencies;
+use crate::reference::ReferenceStore;
+use crate::report;
+use crate::scenario::Scenario;
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+const EXAMPLES: &str = "Examples:
+  undex-daa validate                      run every paper case, write report/
+  undex-daa validate --out /tmp/report    write the report elsewhere
+  undex-daa list                          cases and their checks
+  undex-daa run table3                    one case, its checks on stdout
+  undex-daa modes examples/scenarios/steel_step.toml
+  undex-daa simulate examples/scenarios/cfrp_exponential.toml --out cfrp.csv
+
+Exit status: 0 every check met its expected outcome, 1 some did not, 2 usage or input error.";
+
+#[derive(Debug, Parser)]
+#[command(name = "undex-daa", version, about = "Closed-form DAA1 model of plates under far-field UNDEX, and its validation against the paper", after_help = EXAMPLES)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run every paper case; write VALIDATION.md, checks.csv and figures/ into --out.
+    Validate {
+        /// Report folder (replaced atomically).
+        #[arg(long, default_value = "report")]
+        out: PathBuf,
+        /// Reference folder (default: ./reference, else the bundled one).
+        #[arg(long)]
+        reference: Option<PathBuf>,
+    },
+    /// List the cases and their checks.
+    List {
+        #[arg(long)]
+        reference: Option<PathBuf>,
+    },
+    /// Run one case and print its checks as a table.
+    Run {
+        /// Case name, as `list` prints it.
+        case: String,
+        #[arg(long)]
+        reference: Option<PathBuf>,
+    },
+    /// In-air and in-water frequencies of the plate of a scenario file (CSV on stdout).
+    Modes {
+        /// Scenario TOML with a [structure] of kind "plate".
+        scenario: PathBuf,
+    },
+}
+
+/// Outcome of a command: the exit code it asks for.
+pub type ExitCode = i32;
+
+fn store(reference: Option<PathBuf>) -> ReferenceStore {
+    reference.map_or_else(ReferenceStore::bundled, ReferenceStore::new)
+}
+
+/// Run every registered case.
+pub fn run_all(store: &ReferenceStore) -> Result<Vec<CaseOutput>, HarnessError> {
+    cases::registry().iter().map(|c| (c.run)(store)).collect()
+}
+
+fn all_as_expected(outputs: &[CaseOutput]) -> bool {
+    outputs.iter().all(|o| o.checks.iter().all(|r| r.status.as_expected()))
+}
+
+fn print_checks(o: &CaseOutput) {
+    println!("{}: {}", o.name, o.title);
+    println!("{:<70} {:>14} {:>14} {:>12}  status", "check", "paper", "ours", "allowance");
+    for r in &o.checks {
+        println!(
+            "{:<70} {:>14} {:>14} {:>12}  {}",
+            r.check.name,
+            sig(r.check.reference, 6),
+            sig(r.check.computed, 6),
+            sig(r.allowance, 3),
+            r.status.label()
+        );
+    }
+}
+
+pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
+    match cli.command {
+        Command::Validate { out, reference } => {
+            let outputs = run_all(&store(reference))?;
+            report::write_atomic(&out, &report::render(&outputs))?;
+            let total: usize = outputs.iter().map(|o| o.checks.len()).sum();
+            let bad: usize = outputs
+                .iter()
+                .map(|o| o.checks.iter().filter(|r| !r.status.as_expected()).count())
+                .sum();
+            eprintln!(
+                "{total} checks in {} cases; {bad} not as expected; report written to {}",
+                outputs.len(),
+                out.display()
+            );
+            Ok(if all_as_expected(&outputs) { 0 } else { 1 })
+        }
+        Command::List { reference } => {
+            let store = store(reference);
+            for c in cases::registry() {
+                let o = (c.run)(&store)?;
+                println!("{} — {} ({} checks)", c.name, c.title, o.checks.len());
+                for r in &o.checks {
+                    println!("  {}", r.check.name);
+                }
+            }
+            Ok(0)
+        }
+        Command::Run { case, reference } => {
+            let c = cases::find(&case)?;
+            let o = (c.run)(&store(reference))?;
+            print_checks(&o);
+            Ok(if all_as_expected(std::slice::from_ref(&o)) { 0 } else { 1 })
+        }
+        Command::Modes { scenario } => {
+            let s = Scenario::load(&scenario)?;
+            let (plate, modes) = s.plate_for_modes()?;
+            println!("m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz");
+            for row in mode_frequencies(plate, &s.fluid, modes, &Default::default()) {
+                println!(
+                    "{},{},{},{},{}",
+                    row.mode.m,
+                    row.mode.n,
+                    sig(row.f_air_hz, 10),
+                    sig(row.f_water_greenspon_hz, 10),
+                    sig(row.f_water_improved_hz, 10)
+                );
+            }
+            Ok(0)
+        }
+    }
+}

@@ -1,0 +1,249 @@
+//! The one comparator: every check of the harness — tests, CLI and report alike — is decided
+//! here, so they can never disagree.
+//!
+//! A check passes when `|computed − reference| ≤ abs + rel·|reference|` (the absolute part is
+//! the zero floor that keeps a zero reference meaningful). One-sided claims ("at most",
+//! "at least") use the same allowance on one side only. Each check declares its expected
+//! outcome: a pass, or a known discrepancy with its cause; a known discrepancy that starts
+//! passing is flagged just like a failure, so the ledger of causes stays honest.
+
+use std::fmt;
+
+/// Allowed deviation with the reason it is what it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tolerance {
+    pub abs: f64,
+    pub rel: f64,
+    pub reason: String,
+}
+
+impl Tolerance {
+    pub fn new(abs: f64, rel: f64, reason: impl Into<String>) -> Tolerance {
+        Tolerance {
+            abs,
+            rel,
+            reason: reason.into(),
+        }
+    }
+    pub fn absolute(abs: f64, reason: impl Into<String>) -> Tolerance {
+        Tolerance::new(abs, 0.0, reason)
+    }
+    pub fn relative(rel: f64, reason: impl Into<String>) -> Tolerance {
+        Tolerance::new(0.0, rel, reason)
+    }
+    /// The allowance for a given reference value.
+    pub fn allowance(&self, reference: f64) -> f64 {
+        self.abs + self.rel * reference.abs()
+    }
+}
+
+/// How computed and reference must relate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Relation {
+    /// |computed − reference| ≤ allowance.
+    Near,
+    /// computed ≤ reference + allowance.
+    AtMost,
+    /// computed ≥ reference − allowance.
+    AtLeast,
+}
+
+impl Relation {
+    pub fn symbol(&self) -> &'static str {
+        match self {
+            Relation::Near => "≈",
+            Relation::AtMost => "≤",
+            Relation::AtLeast => "≥",
+        }
+    }
+}
+
+/// What the check is expected to show.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Expected {
+    Pass,
+    /// The model is known not to meet this reference, for the stated cause.
+    KnownDiscrepancy { cause: String },
+}
+
+/// The outcome of one check.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Pass,
+    KnownDiscrepancy,
+    /// Expected to pass, did not.
+    Fail,
+    /// Declared a known discrepancy, but it now passes: the declaration must be revisited.
+    UnexpectedPass,
+}
+
+impl Status {
+    /// Whether the outcome is the one declared.
+    pub fn as_expected(&self) -> bool {
+        matches!(self, Status::Pass | Status::KnownDiscrepancy)
+    }
+    pub fn label(&self) -> &'static str {
+        match self {
+            Status::Pass => "pass",
+            Status::KnownDiscrepancy => "known discrepancy",
+            Status::Fail => "FAIL",
+            Status::UnexpectedPass => "UNEXPECTED PASS",
+        }
+    }
+}
+
+impl fmt::Display for Status {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.label())
+    }
+}
+
+/// A check as a case declares it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Check {
+    pub case: String,
+    pub name: String,
+    /// Provenance of the reference value (table/row/column, equation, sentence, exact solution).
+    pub source: String,
+    pub computed: f64,
+    pub reference: f64,
+    pub unit: String,
+    pub relation: Relation,
+    pub tolerance: Tolerance,
+    pub expected: Expected,
+}
+
+/// A decided check: the record written to `checks.csv` and the report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckRecord {
+    pub check: Check,
+    pub abs_error: f64,
+    /// |computed − reference|/|reference|; NaN when the reference is 0.
+    pub rel_error: f64,
+    pub allowance: f64,
+    pub status: Status,
+}
+
+/// Decide one check. NaN or infinite computed values never pass.
+pub fn evaluate(check: Check) -> CheckRecord {
+    let diff = check.computed - check.reference;
+    let abs_error = diff.abs();
+    let rel_error = if check.reference == 0.0 {
+        f64::NAN
+    } else {
+        abs_error / check.reference.abs()
+    };
+    let allowance = check.tolerance.allowance(check.reference);
+    let within = check.computed.is_finite()
+        && match check.relation {
+            Relation::Near => abs_error <= allowance,
+            Relation::AtMost => diff <= allowance,
+            Relation::AtLeast => -diff <= allowance,
+        };
+    let status = match (&check.expected, within) {
+        (Expected::Pass, true) => Status::Pass,
+        (Expected::Pass, false) => Status::Fail,
+        (Expected::KnownDiscrepancy { .. }, false) => Status::KnownDiscrepancy,
+        (Expected::KnownDiscrepancy { .. }, true) => Status::UnexpectedPass,
+    };
+    CheckRecord {
+        check,
+        abs_error,
+        rel_error,
+        allowance,
+        status,
+    }
+}
+
+/// Collects the checks of one case with shared case name and defaults.
+#[derive(Debug, Default)]
+pub struct CheckList {
+    case: String,
+    pub records: Vec<CheckRecord>,
+}
+
+impl CheckList {
+    pub fn new(case: &str) -> CheckList {
+        CheckList {
+            case: case.to_string(),
+            records: Vec::new(),
+        }
+    }
+
+    /// Add and decide a check.
+    #[allow(clippy::too_many_arguments)]
+    pub fn push(
+        &mut self,
+        name: impl Into<String>,
+        source: impl Into<String>,
+        computed: f64,
+        reference: f64,
+        unit: &str,
+        relation: Relation,
+        tolerance: Tolerance,
+        expected: Expected,
+    ) -> &CheckRecord {
+        self.records.push(evaluate(Check {
+            case: self.case.clone(),
+            name: name.into(),
+            source: source.into(),
+            computed,
+            reference,
+            unit: unit.to_string(),
+            relation,
+            tolerance,
+            expected,
+        }));
+        self.records.last().expect("just pushed")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(computed: f64, reference: f64, relation: Relation, expected: Expected) -> Status {
+        evaluate(Check {
+            case: "c".into(),
+            name: "n".into(),
+            source: "s".into(),
+            computed,
+            reference,
+            unit: "Hz".into(),
+            relation,
+            tolerance: Tolerance::new(0.5, 0.01, "test"),
+            expected,
+        })
+        .status
+    }
+
+    #[test]
+    fn near_uses_abs_plus_rel_allowance() {
+        // allowance = 0.5 + 0.01·100 = 1.5
+        assert_eq!(check(101.5, 100.0, Relation::Near, Expected::Pass), Status::Pass);
+        assert_eq!(check(101.6, 100.0, Relation::Near, Expected::Pass), Status::Fail);
+        assert_eq!(check(0.4, 0.0, Relation::Near, Expected::Pass), Status::Pass);
+    }
+
+    #[test]
+    fn one_sided_relations() {
+        assert_eq!(check(50.0, 100.0, Relation::AtMost, Expected::Pass), Status::Pass);
+        assert_eq!(check(102.0, 100.0, Relation::AtMost, Expected::Pass), Status::Fail);
+        assert_eq!(check(150.0, 100.0, Relation::AtLeast, Expected::Pass), Status::Pass);
+        assert_eq!(check(98.0, 100.0, Relation::AtLeast, Expected::Pass), Status::Fail);
+    }
+
+    #[test]
+    fn known_discrepancy_that_passes_is_flagged() {
+        let kd = || Expected::KnownDiscrepancy { cause: "x".into() };
+        assert_eq!(check(200.0, 100.0, Relation::Near, kd()), Status::KnownDiscrepancy);
+        assert_eq!(check(100.0, 100.0, Relation::Near, kd()), Status::UnexpectedPass);
+        assert!(!Status::UnexpectedPass.as_expected());
+    }
+
+    #[test]
+    fn nan_never_passes() {
+        assert_eq!(check(f64::NAN, 1.0, Relation::Near, Expected::Pass), Status::Fail);
+        assert_eq!(check(f64::NAN, 1.0, Relation::AtMost, Expected::Pass), Status::Fail);
+    }
+}

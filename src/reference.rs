@@ -1,0 +1,201 @@
+//! The reference store: CSV files under `reference/` transcribed from the paper or digitized
+//! from its figures (see `reference/README.md`). Values are kept as printed so that the printed
+//! resolution — the tolerance a transcription carries — follows from the text itself.
+
+use crate::error::InputError;
+use std::path::{Path, PathBuf};
+
+/// A number as the paper printed it: its value and half a unit of its last printed digit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PrintedValue {
+    pub value: f64,
+    /// Rounding half-width: "173" → 0.5, "1.939" → 0.0005.
+    pub half_unit: f64,
+}
+
+impl PrintedValue {
+    /// Parse a plain decimal ("-0.7", "1.300", "13258"); a trailing `%` is allowed and dropped.
+    pub fn parse(text: &str) -> Option<PrintedValue> {
+        let t = text.trim().trim_end_matches('%');
+        if t.is_empty() || !t.chars().all(|c| c.is_ascii_digit() || c == '.' || c == '-' || c == '+') {
+            return None;
+        }
+        let value: f64 = t.parse().ok()?;
+        let decimals = t.split_once('.').map_or(0, |(_, frac)| frac.len()) as i32;
+        Some(PrintedValue {
+            value,
+            half_unit: 0.5 * 10f64.powi(-decimals),
+        })
+    }
+}
+
+/// One CSV table with a header row.
+#[derive(Debug, Clone)]
+pub struct ReferenceTable {
+    pub file: PathBuf,
+    pub header: Vec<String>,
+    /// (line number in the file, cells).
+    pub rows: Vec<(usize, Vec<String>)>,
+}
+
+impl ReferenceTable {
+    /// Parse CSV text; a UTF-8 BOM and CRLF line ends are accepted.
+    pub fn parse(file: &Path, text: &str) -> Result<ReferenceTable, InputError> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let malformed = |message: String| InputError::Malformed {
+            file: file.to_path_buf(),
+            message,
+        };
+        if text.trim().is_empty() {
+            return Err(malformed("the file is empty: expected a header row and data rows".into()));
+        }
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .trim(csv::Trim::All)
+            .from_reader(text.as_bytes());
+        let header: Vec<String> = reader
+            .headers()
+            .map_err(|e| malformed(format!("unreadable header: {e}")))?
+            .iter()
+            .map(str::to_string)
+            .collect();
+        let mut rows = Vec::new();
+        for (index, record) in reader.records().enumerate() {
+            let record = record.map_err(|e| malformed(format!("{e}")))?;
+            // Header on line 1; reference files hold no multi-line cells.
+            rows.push((index + 2, record.iter().map(str::to_string).collect()));
+        }
+        if rows.is_empty() {
+            return Err(malformed("the file has a header but no data rows".into()));
+        }
+        Ok(ReferenceTable {
+            file: file.to_path_buf(),
+            header,
+            rows,
+        })
+    }
+
+    pub fn load(path: &Path) -> Result<ReferenceTable, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
+            file: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        ReferenceTable::parse(path, &text)
+    }
+
+    pub fn column(&self, name: &str) -> Result<usize, InputError> {
+        self.header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| InputError::MissingColumn {
+                file: self.file.clone(),
+                column: name.to_string(),
+                header: self.header.join(","),
+            })
+    }
+
+    pub fn text(&self, row: usize, column: &str) -> Result<&str, InputError> {
+        let c = self.column(column)?;
+        Ok(self.rows[row].1.get(c).map(String::as_str).unwrap_or(""))
+    }
+
+    fn cell_error(&self, row: usize, column: &str, expected: &str) -> InputError {
+        InputError::Cell {
+            file: self.file.clone(),
+            line: self.rows[row].0,
+            column: column.to_string(),
+            value: self.text(row, column).unwrap_or("").to_string(),
+            expected: expected.to_string(),
+        }
+    }
+
+    /// A cell as a printed value with its rounding.
+    pub fn printed(&self, row: usize, column: &str) -> Result<PrintedValue, InputError> {
+        PrintedValue::parse(self.text(row, column)?)
+            .filter(|p| p.value.is_finite())
+            .ok_or_else(|| self.cell_error(row, column, "a decimal number as printed in the paper"))
+    }
+
+    /// A cell as a finite number.
+    pub fn number(&self, row: usize, column: &str) -> Result<f64, InputError> {
+        self.text(row, column)?
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| self.cell_error(row, column, "a finite number"))
+    }
+
+    /// Index of the first row whose `column` equals `value`.
+    pub fn find(&self, column: &str, value: &str) -> Result<usize, InputError> {
+        let c = self.column(column)?;
+        self.rows
+            .iter()
+            .position(|(_, cells)| cells.get(c).map(String::as_str) == Some(value))
+            .ok_or_else(|| InputError::Malformed {
+                file: self.file.clone(),
+                message: format!("no row with `{column}` = `{value}`"),
+            })
+    }
+}
+
+/// Where reference files are read from.
+#[derive(Debug, Clone)]
+pub struct ReferenceStore {
+    pub root: PathBuf,
+}
+
+impl ReferenceStore {
+    pub fn new(root: impl Into<PathBuf>) -> ReferenceStore {
+        ReferenceStore { root: root.into() }
+    }
+
+    /// `./reference` when run from a checkout, else the crate's own bundled folder.
+    pub fn bundled() -> ReferenceStore {
+        let local = PathBuf::from("reference");
+        if local.join("README.md").is_file() {
+            ReferenceStore::new(local)
+        } else {
+            ReferenceStore::new(Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"))
+        }
+    }
+
+    pub fn table(&self, relative: &str) -> Result<ReferenceTable, InputError> {
+        ReferenceTable::load(&self.root.join(relative))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printed_resolution_follows_the_digits() {
+        let p = PrintedValue::parse("173").unwrap();
+        assert_eq!((p.value, p.half_unit), (173.0, 0.5));
+        let p = PrintedValue::parse("1.939").unwrap();
+        assert!((p.half_unit - 0.0005).abs() < 1e-15);
+        let p = PrintedValue::parse("-0.7%").unwrap();
+        assert_eq!(p.value, -0.7);
+        assert!(PrintedValue::parse("1e3").is_none());
+        assert!(PrintedValue::parse("abc").is_none());
+    }
+
+    #[test]
+    fn bom_and_crlf_are_accepted() {
+        let t = ReferenceTable::parse(Path::new("x.csv"), "\u{feff}a,b\r\n1,2\r\n3,4\r\n").unwrap();
+        assert_eq!(t.header, vec!["a", "b"]);
+        assert_eq!(t.number(1, "b").unwrap(), 4.0);
+        assert_eq!(t.rows[1].0, 3);
+    }
+
+    #[test]
+    fn errors_name_file_line_column_and_value() {
+        let t = ReferenceTable::parse(Path::new("t.csv"), "a,b\n1,x\n").unwrap();
+        let e = t.number(0, "b").unwrap_err().to_string();
+        assert_eq!(e, "t.csv:2: column `b`: value `x` is invalid: expected a finite number");
+        let e = t.number(0, "c").unwrap_err().to_string();
+        assert!(e.contains("missing column `c`"), "{e}");
+        let e = ReferenceTable::parse(Path::new("h.csv"), "a,b\n").unwrap_err().to_string();
+        assert!(e.contains("header but no data rows"), "{e}");
+    }
+}

@@ -1,0 +1,129 @@
+//! `VALIDATION.md`: summary table, then one section per case with its interpretations, its
+//! side-by-side checks (paper | ours | difference | tolerance | verdict), extra tables, figures
+//! and notes. Deterministic: no timestamps, paths or timings.
+
+use crate::cases::CaseOutput;
+use crate::compare::{Expected, Status};
+use crate::numfmt::{percent, sig};
+
+fn count(o: &CaseOutput, s: Status) -> usize {
+    o.checks.iter().filter(|r| r.status == s).count()
+}
+
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|").replace('\n', " ")
+}
+
+pub fn render(outputs: &[CaseOutput]) -> String {
+    let total: usize = outputs.iter().map(|o| o.checks.len()).sum();
+    let by = |s| outputs.iter().map(|o| count(o, s)).sum::<usize>();
+    let mut md = String::from("# undex-daa validation report\n\n");
+    md.push_str(
+        "Every number below is recomputed by `undex-daa validate` from the model and the reference data in \
+         `reference/`. A check passes when |ours − paper| ≤ abs + rel·|paper|; a *known discrepancy* is a \
+         declared miss with its cause; FAIL and UNEXPECTED PASS mean the evidence moved and must be reviewed.\n\n",
+    );
+    md.push_str(&format!(
+        "**{total} checks: {} pass, {} known discrepancies, {} fail, {} unexpected pass.**\n\n",
+        by(Status::Pass),
+        by(Status::KnownDiscrepancy),
+        by(Status::Fail),
+        by(Status::UnexpectedPass)
+    ));
+    md.push_str("## Summary\n\n| Case | What it reproduces | Checks | Pass | Known discrepancy | Fail | Unexpected pass |\n|---|---|---|---|---|---|---|\n");
+    for o in outputs {
+        md.push_str(&format!(
+            "| [{}](#{}) | {} | {} | {} | {} | {} | {} |\n",
+            o.name,
+            o.name,
+            cell(&o.title),
+            o.checks.len(),
+            count(o, Status::Pass),
+            count(o, Status::KnownDiscrepancy),
+            count(o, Status::Fail),
+            count(o, Status::UnexpectedPass)
+        ));
+    }
+    md.push_str("\n## Where we differ from the paper, and why\n\n");
+    let mut any = false;
+    for o in outputs {
+        for r in o.checks.iter().filter(|r| r.status != Status::Pass) {
+            any = true;
+            let why = match &r.check.expected {
+                Expected::KnownDiscrepancy { cause } => cause.clone(),
+                Expected::Pass => "not declared: review this check".into(),
+            };
+            md.push_str(&format!(
+                "- **{}** / {} — ours {} vs paper {} {} ({}): {}\n",
+                o.name,
+                r.check.name,
+                sig(r.check.computed, 4),
+                sig(r.check.reference, 4),
+                r.check.unit,
+                r.status.label(),
+                why
+            ));
+        }
+    }
+    if !any {
+        md.push_str("Nowhere: every check passes.\n");
+    }
+    for o in outputs {
+        md.push_str(&format!("\n<a id=\"{}\"></a>\n\n## {}\n\n{}\n", o.name, o.title, o.reproduces));
+        if !o.interpretations.is_empty() {
+            md.push_str("\n### Interpretations\n\n| Question | Reading | RMS rel. error | Max rel. error | Evidence | |\n|---|---|---|---|---|---|\n");
+            for i in &o.interpretations {
+                let supported = i.supported();
+                for (k, r) in i.readings.iter().enumerate() {
+                    let mut tags = Vec::new();
+                    if k == supported {
+                        tags.push("supported");
+                    }
+                    if k == i.gated {
+                        tags.push("gated");
+                    }
+                    md.push_str(&format!(
+                        "| {} | {} | {} | {} | {} | {} |\n",
+                        cell(&i.question),
+                        cell(&r.label),
+                        percent(r.rms_rel_error),
+                        percent(r.max_rel_error),
+                        cell(&i.evidence),
+                        tags.join(", ")
+                    ));
+                }
+            }
+        }
+        for (heading, body) in &o.sections {
+            md.push_str(&format!("\n### {heading}\n\n{body}"));
+        }
+        for f in &o.figures {
+            md.push_str(&format!("\n![{}](figures/{})\n\n*{}*\n", cell(&f.caption), f.file_name, f.caption));
+        }
+        md.push_str("\n### Checks\n\n| Check | Paper | Ours | Difference | Tolerance | Verdict | Source | Tolerance reason |\n|---|---|---|---|---|---|---|---|\n");
+        for r in &o.checks {
+            let c = &r.check;
+            md.push_str(&format!(
+                "| {} | {} {} | {} | {} ({}) | {} {} | {} | {} | {} |\n",
+                cell(&c.name),
+                c.relation.symbol(),
+                sig(c.reference, 5),
+                sig(c.computed, 5),
+                sig(c.computed - c.reference, 3),
+                percent(r.rel_error),
+                "±",
+                sig(r.allowance, 3),
+                r.status.label(),
+                cell(&c.source),
+                cell(&c.tolerance.reason)
+            ));
+        }
+        if !o.notes.is_empty() {
+            md.push_str("\n### Notes\n\n");
+            for n in &o.notes {
+                md.push_str(&format!("- {n}\n"));
+            }
+        }
+    }
+    md
+}

@@ -1,0 +1,471 @@
+//! Scenario files (TOML, SI units): the user's own fluid, load, structure and solver.
+//! One parser serves `modes` (which reads only `[fluid]` and a `[structure]` of kind "plate")
+//! and `simulate` (which needs all four sections). Unknown or misspelt keys are errors naming
+//! the key; every value is checked for finiteness and range, and errors name file, field and
+//! value.
+//!
+//! ```toml
+//! [fluid]        # optional: density = 1025, sound_speed = 1500
+//! [load]         # kind = "exponential" (peak_pressure, decay_time) | "step" (peak_pressure)
+//!                # | "tnt" (charge_mass [kg], standoff [m]; Eq. (2), Reid 1996 constants)
+//! [structure]    # kind = "rigid" (areal_mass, areal_stiffness, added_mass)
+//!                # | "plate" (length_x, length_y, density, modes, added_mass = "greenspon" | "improved",
+//!                #   shear_correction = 5/6, material = { kind = "isotropic", youngs_modulus,
+//!                #   poisson_ratio, thickness } | { kind = "laminate", e1, e2, nu12, g12, g13, g23,
+//!                #   ply_thickness, angles_deg = [...] })
+//! [solver]       # scheme = "nsfd" | "rk4" | "exact", time_step, duration, cavitation = false,
+//!                # output_every = 1
+//! ```
+
+use crate::added_mass::AddedMassModel;
+use crate::error::InputError;
+use crate::fluid::Fluid;
+use crate::incident::IncidentWave;
+use crate::laminate::{Lamina, Laminate};
+use crate::plate::Plate;
+use crate::similitude::SimilitudeConstants;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// Most modes per direction a plate may ask for (M ≤ 200, i.e. 40 000 modes): a memory and
+/// time bound — each mode holds a few dozen f64 of coefficients and state.
+pub const MAX_MODES_PER_DIRECTION: i64 = 200;
+/// Most output rows `simulate` will produce (duration/time_step/output_every), a memory bound.
+pub const MAX_OUTPUT_ROWS: f64 = 2.0e7;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScenario {
+    fluid: Option<RawFluid>,
+    load: Option<RawLoad>,
+    structure: Option<RawStructure>,
+    solver: Option<RawSolver>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFluid {
+    density: Option<f64>,
+    sound_speed: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum RawLoad {
+    Exponential { peak_pressure: f64, decay_time: f64 },
+    Step { peak_pressure: f64 },
+    Tnt { charge_mass: f64, standoff: f64 },
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum RawStructure {
+    Rigid {
+        areal_mass: f64,
+        areal_stiffness: f64,
+        added_mass: f64,
+    },
+    Plate {
+        length_x: f64,
+        length_y: f64,
+        density: f64,
+        modes: i64,
+        added_mass: String,
+        shear_correction: Option<f64>,
+        material: RawMaterial,
+    },
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum RawMaterial {
+    Isotropic {
+        youngs_modulus: f64,
+        poisson_ratio: f64,
+        thickness: f64,
+    },
+    Laminate {
+        e1: f64,
+        e2: f64,
+        nu12: f64,
+        g12: f64,
+        g13: f64,
+        g23: f64,
+        ply_thickness: f64,
+        angles_deg: Vec<f64>,
+    },
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSolver {
+    scheme: String,
+    time_step: f64,
+    duration: f64,
+    cavitation: Option<bool>,
+    output_every: Option<i64>,
+}
+
+/// The spring-supported rigid plate of Sec. 2.1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigidPlate {
+    pub areal_mass_kg_per_m2: f64,
+    /// K [N/m³]: spring stiffness per unit plate area, ω = √(K/ms), Eq. (3).
+    pub areal_stiffness_n_per_m3: f64,
+    /// Mf [kg/m²], Eq. (5).
+    pub added_mass_kg_per_m2: f64,
+}
+
+/// A structure of a scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Structure {
+    Rigid(RigidPlate),
+    Plate {
+        plate: Plate,
+        modes_per_direction: u32,
+        added_mass: AddedMassModel,
+    },
+}
+
+/// Time scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scheme {
+    /// The paper's nonstandard finite differences, Eqs. (15)–(16), (25a)–(25d).
+    Nsfd,
+    /// Classical fourth-order Runge–Kutta on the same first-order system.
+    Rk4,
+    /// Exact exponential integrator of the linear system with its forcing.
+    Exact,
+}
+
+impl Scheme {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Scheme::Nsfd => "nsfd",
+            Scheme::Rk4 => "rk4",
+            Scheme::Exact => "exact",
+        }
+    }
+}
+
+/// Solver settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solver {
+    pub scheme: Scheme,
+    pub time_step_s: f64,
+    pub duration_s: f64,
+    pub cavitation: bool,
+    pub output_every: u64,
+}
+
+/// A parsed, validated scenario; `load` and `solver` are absent in a `modes`-only file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    pub file: PathBuf,
+    pub fluid: Fluid,
+    pub load: Option<IncidentWave>,
+    pub structure: Option<Structure>,
+    pub solver: Option<Solver>,
+}
+
+struct Validator<'a> {
+    file: &'a Path,
+}
+
+impl Validator<'_> {
+    fn err(&self, field: &str, value: impl ToString, expected: &str) -> InputError {
+        InputError::Field {
+            file: self.file.to_path_buf(),
+            field: field.to_string(),
+            value: value.to_string(),
+            expected: expected.to_string(),
+        }
+    }
+    fn finite(&self, field: &str, v: f64) -> Result<f64, InputError> {
+        if v.is_finite() { Ok(v) } else { Err(self.err(field, v, "a finite number")) }
+    }
+    fn positive(&self, field: &str, v: f64) -> Result<f64, InputError> {
+        let v = self.finite(field, v)?;
+        if v > 0.0 { Ok(v) } else { Err(self.err(field, v, "a number > 0")) }
+    }
+    fn non_negative(&self, field: &str, v: f64) -> Result<f64, InputError> {
+        let v = self.finite(field, v)?;
+        if v >= 0.0 { Ok(v) } else { Err(self.err(field, v, "a number ≥ 0")) }
+    }
+}
+
+impl Scenario {
+    pub fn load(path: &Path) -> Result<Scenario, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
+            file: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        Scenario::parse(path, &text)
+    }
+
+    pub fn parse(file: &Path, text: &str) -> Result<Scenario, InputError> {
+        let raw: RawScenario = toml::from_str(text).map_err(|e| InputError::Malformed {
+            file: file.to_path_buf(),
+            message: e.to_string().trim_end().replace('\n', " "),
+        })?;
+        let v = Validator { file };
+        let fluid = match raw.fluid {
+            None => Fluid::SEA_WATER,
+            Some(f) => Fluid {
+                density_kg_per_m3: v.positive("fluid.density", f.density.unwrap_or(1025.0))?,
+                sound_speed_m_per_s: v.positive("fluid.sound_speed", f.sound_speed.unwrap_or(1500.0))?,
+            },
+        };
+        let load = raw.load.map(|l| parse_load(&v, l)).transpose()?;
+        let structure = raw.structure.map(|s| parse_structure(&v, s)).transpose()?;
+        let solver = raw.solver.map(|s| parse_solver(&v, s)).transpose()?;
+        Ok(Scenario {
+            file: file.to_path_buf(),
+            fluid,
+            load,
+            structure,
+            solver,
+        })
+    }
+
+    fn missing(&self, section: &str, purpose: &str) -> InputError {
+        InputError::Malformed {
+            file: self.file.clone(),
+            message: format!("missing section [{section}]: {purpose} needs it"),
+        }
+    }
+
+    /// The plate of a `modes` scenario.
+    pub fn plate_for_modes(&self) -> Result<(&Plate, u32), InputError> {
+        match &self.structure {
+            Some(Structure::Plate {
+                plate,
+                modes_per_direction,
+                ..
+            }) => Ok((plate, *modes_per_direction)),
+            Some(Structure::Rigid(_)) => Err(InputError::Field {
+                file: self.file.clone(),
+                field: "structure.kind".into(),
+                value: "rigid".into(),
+                expected: "\"plate\": `modes` lists the modes of a plate".into(),
+            }),
+            None => Err(self.missing("structure", "`modes`")),
+        }
+    }
+
+    /// Load, structure and solver of a `simulate` scenario.
+    pub fn simulation(&self) -> Result<(IncidentWave, &Structure, Solver), InputError> {
+        let load = self.load.ok_or_else(|| self.missing("load", "`simulate`"))?;
+        let structure = self.structure.as_ref().ok_or_else(|| self.missing("structure", "`simulate`"))?;
+        let solver = self.solver.ok_or_else(|| self.missing("solver", "`simulate`"))?;
+        if solver.cavitation && matches!(structure, Structure::Plate { .. }) {
+            return Err(InputError::Field {
+                file: self.file.clone(),
+                field: "solver.cavitation".into(),
+                value: "true".into(),
+                expected: "false for a plate: cavitation is modelled for the rigid plate only (Sec. 2.1); the paper's plate results are all without cavitation".into(),
+            });
+        }
+        Ok((load, structure, solver))
+    }
+}
+
+fn parse_load(v: &Validator, l: RawLoad) -> Result<IncidentWave, InputError> {
+    Ok(match l {
+        RawLoad::Exponential {
+            peak_pressure,
+            decay_time,
+        } => IncidentWave::Exponential {
+            peak_pressure_pa: v.positive("load.peak_pressure", peak_pressure)?,
+            decay_time_s: v.positive("load.decay_time", decay_time)?,
+        },
+        RawLoad::Step { peak_pressure } => IncidentWave::Step {
+            peak_pressure_pa: v.positive("load.peak_pressure", peak_pressure)?,
+        },
+        RawLoad::Tnt { charge_mass, standoff } => SimilitudeConstants::REID_1996.wave(
+            v.positive("load.charge_mass", charge_mass)?,
+            v.positive("load.standoff", standoff)?,
+        ),
+    })
+}
+
+fn parse_structure(v: &Validator, s: RawStructure) -> Result<Structure, InputError> {
+    match s {
+        RawStructure::Rigid {
+            areal_mass,
+            areal_stiffness,
+            added_mass,
+        } => Ok(Structure::Rigid(RigidPlate {
+            areal_mass_kg_per_m2: v.positive("structure.areal_mass", areal_mass)?,
+            areal_stiffness_n_per_m3: v.non_negative("structure.areal_stiffness", areal_stiffness)?,
+            added_mass_kg_per_m2: v.positive("structure.added_mass", added_mass)?,
+        })),
+        RawStructure::Plate {
+            length_x,
+            length_y,
+            density,
+            modes,
+            added_mass,
+            shear_correction,
+            material,
+        } => {
+            let length_x_m = v.positive("structure.length_x", length_x)?;
+            let length_y_m = v.positive("structure.length_y", length_y)?;
+            let density_kg_per_m3 = v.positive("structure.density", density)?;
+            if !(1..=MAX_MODES_PER_DIRECTION).contains(&modes) {
+                return Err(v.err(
+                    "structure.modes",
+                    modes,
+                    &format!("an integer from 1 to {MAX_MODES_PER_DIRECTION} (odd modes per direction)"),
+                ));
+            }
+            let added_mass = match added_mass.as_str() {
+                "greenspon" => AddedMassModel::Greenspon,
+                "improved" => AddedMassModel::PAPER_IMPROVED,
+                other => return Err(v.err("structure.added_mass", other, "\"greenspon\" or \"improved\"")),
+            };
+            let shear_correction = v.positive("structure.shear_correction", shear_correction.unwrap_or(5.0 / 6.0))?;
+            if shear_correction > 1.0 {
+                return Err(v.err("structure.shear_correction", shear_correction, "a factor in (0, 1]"));
+            }
+            let laminate = parse_material(v, material)?;
+            Ok(Structure::Plate {
+                plate: Plate {
+                    length_x_m,
+                    length_y_m,
+                    density_kg_per_m3,
+                    laminate,
+                    shear_correction,
+                },
+                modes_per_direction: modes as u32,
+                added_mass,
+            })
+        }
+    }
+}
+
+fn parse_material(v: &Validator, m: RawMaterial) -> Result<Laminate, InputError> {
+    match m {
+        RawMaterial::Isotropic {
+            youngs_modulus,
+            poisson_ratio,
+            thickness,
+        } => {
+            let e = v.positive("structure.material.youngs_modulus", youngs_modulus)?;
+            let nu = v.finite("structure.material.poisson_ratio", poisson_ratio)?;
+            if !(-1.0 < nu && nu < 0.5) {
+                return Err(v.err("structure.material.poisson_ratio", nu, "a Poisson ratio in (-1, 0.5)"));
+            }
+            let h = v.positive("structure.material.thickness", thickness)?;
+            Ok(Laminate::isotropic(e, nu, h))
+        }
+        RawMaterial::Laminate {
+            e1,
+            e2,
+            nu12,
+            g12,
+            g13,
+            g23,
+            ply_thickness,
+            angles_deg,
+        } => {
+            let lamina = Lamina {
+                e1_pa: v.positive("structure.material.e1", e1)?,
+                e2_pa: v.positive("structure.material.e2", e2)?,
+                nu12: v.finite("structure.material.nu12", nu12)?,
+                g12_pa: v.positive("structure.material.g12", g12)?,
+                g13_pa: v.positive("structure.material.g13", g13)?,
+                g23_pa: v.positive("structure.material.g23", g23)?,
+            };
+            // Positive-definite lamina compliance: |ν12| < √(E1/E2).
+            if lamina.nu12.abs() >= (lamina.e1_pa / lamina.e2_pa).sqrt() {
+                return Err(v.err("structure.material.nu12", lamina.nu12, "|nu12| < sqrt(e1/e2) for a physical lamina"));
+            }
+            let ply = v.positive("structure.material.ply_thickness", ply_thickness)?;
+            if angles_deg.is_empty() {
+                return Err(v.err("structure.material.angles_deg", "[]", "at least one ply angle"));
+            }
+            for (i, a) in angles_deg.iter().enumerate() {
+                v.finite(&format!("structure.material.angles_deg[{i}]"), *a)?;
+            }
+            Ok(Laminate {
+                lamina,
+                ply_thickness_m: ply,
+                angles_deg,
+            })
+        }
+    }
+}
+
+fn parse_solver(v: &Validator, s: RawSolver) -> Result<Solver, InputError> {
+    let scheme = match s.scheme.as_str() {
+        "nsfd" => Scheme::Nsfd,
+        "rk4" => Scheme::Rk4,
+        "exact" => Scheme::Exact,
+        other => return Err(v.err("solver.scheme", other, "\"nsfd\", \"rk4\" or \"exact\"")),
+    };
+    let time_step_s = v.positive("solver.time_step", s.time_step)?;
+    let duration_s = v.positive("solver.duration", s.duration)?;
+    if time_step_s >= duration_s {
+        return Err(v.err("solver.time_step", time_step_s, &format!("a time step below solver.duration = {duration_s}")));
+    }
+    let output_every = s.output_every.unwrap_or(1);
+    if output_every < 1 {
+        return Err(v.err("solver.output_every", output_every, "an integer ≥ 1 (steps)"));
+    }
+    let rows = duration_s / time_step_s / output_every as f64;
+    if rows > MAX_OUTPUT_ROWS {
+        return Err(v.err(
+            "solver.time_step",
+            time_step_s,
+            &format!("at most {MAX_OUTPUT_ROWS:e} output rows (duration/time_step/output_every = {rows:e}); raise time_step or output_every"),
+        ));
+    }
+    Ok(Solver {
+        scheme,
+        time_step_s,
+        duration_s,
+        cavitation: s.cavitation.unwrap_or(false),
+        output_every: output_every as u64,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PLATE: &str = r#"
+[structure]
+kind = "plate"
+length_x = 0.1
+length_y = 0.1
+density = 7800
+modes = 2
+added_mass = "improved"
+material = { kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, thickness = 5.76e-3 }
+"#;
+
+    #[test]
+    fn modes_file_without_load_or_solver_is_valid() {
+        let s = Scenario::parse(Path::new("p.toml"), PLATE).unwrap();
+        let (plate, m) = s.plate_for_modes().unwrap();
+        assert_eq!(m, 2);
+        assert!((plate.thickness_m() - 5.76e-3).abs() < 1e-15);
+        assert_eq!(s.fluid, Fluid::SEA_WATER);
+    }
+
+    #[test]
+    fn misspelt_key_is_named() {
+        let bad = PLATE.replace("length_y", "lenght_y");
+        let e = Scenario::parse(Path::new("p.toml"), &bad).unwrap_err().to_string();
+        assert!(e.starts_with("p.toml: "), "{e}");
+        assert!(e.contains("lenght_y"), "{e}");
+    }
+
+    #[test]
+    fn negative_size_names_field_and_value() {
+        let bad = PLATE.replace("length_x = 0.1", "length_x = -0.1");
+        let e = Scenario::parse(Path::new("p.toml"), &bad).unwrap_err().to_string();
+        assert_eq!(e, "p.toml: field `structure.length_x`: value `-0.1` is invalid: expected a number > 0");
+    }
+}
