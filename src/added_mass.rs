@@ -58,12 +58,15 @@ pub fn areal_added_mass_kg_per_m2(
     model: AddedMassModel,
     reading: &Reading,
 ) -> f64 {
-    if m % 2 == 0 || n % 2 == 0 {
+    if m.is_multiple_of(2) || n.is_multiple_of(2) {
         return 0.0;
     }
     let short = length_x_m.min(length_y_m);
     let long = length_x_m.max(length_y_m);
-    let prefactor = 0.5 * fluid.density_kg_per_m3 * short * aspect_correction(short / long, reading.aspect_correction);
+    let prefactor = 0.5
+        * fluid.density_kg_per_m3
+        * short
+        * aspect_correction(short / long, reading.aspect_correction);
     let (mf, nf) = (m as f64, n as f64);
     let shape = match model {
         AddedMassModel::Greenspon => 64.0 / (mf * mf * nf * nf * PI.powi(4)),

@@ -70,12 +70,17 @@ pub fn run_all(store: &ReferenceStore) -> Result<Vec<CaseOutput>, HarnessError> 
 }
 
 fn all_as_expected(outputs: &[CaseOutput]) -> bool {
-    outputs.iter().all(|o| o.checks.iter().all(|r| r.status.as_expected()))
+    outputs
+        .iter()
+        .all(|o| o.checks.iter().all(|r| r.status.as_expected()))
 }
 
 fn print_checks(o: &CaseOutput) {
     println!("{}: {}", o.name, o.title);
-    println!("{:<70} {:>14} {:>14} {:>12}  status", "check", "paper", "ours", "allowance");
+    println!(
+        "{:<70} {:>14} {:>14} {:>12}  status",
+        "check", "paper", "ours", "allowance"
+    );
     for r in &o.checks {
         println!(
             "{:<70} {:>14} {:>14} {:>12}  {}",
@@ -120,7 +125,11 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             let c = cases::find(&case)?;
             let o = (c.run)(&store(reference))?;
             print_checks(&o);
-            Ok(if all_as_expected(std::slice::from_ref(&o)) { 0 } else { 1 })
+            Ok(if all_as_expected(std::slice::from_ref(&o)) {
+                0
+            } else {
+                1
+            })
         }
         Command::Modes { scenario } => {
             let s = Scenario::load(&scenario)?;

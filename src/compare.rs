@@ -63,7 +63,9 @@ impl Relation {
 pub enum Expected {
     Pass,
     /// The model is known not to meet this reference, for the stated cause.
-    KnownDiscrepancy { cause: String },
+    KnownDiscrepancy {
+        cause: String,
+    },
 }
 
 /// The outcome of one check.
@@ -220,30 +222,63 @@ mod tests {
     #[test]
     fn near_uses_abs_plus_rel_allowance() {
         // allowance = 0.5 + 0.01·100 = 1.5
-        assert_eq!(check(101.5, 100.0, Relation::Near, Expected::Pass), Status::Pass);
-        assert_eq!(check(101.6, 100.0, Relation::Near, Expected::Pass), Status::Fail);
-        assert_eq!(check(0.4, 0.0, Relation::Near, Expected::Pass), Status::Pass);
+        assert_eq!(
+            check(101.5, 100.0, Relation::Near, Expected::Pass),
+            Status::Pass
+        );
+        assert_eq!(
+            check(101.6, 100.0, Relation::Near, Expected::Pass),
+            Status::Fail
+        );
+        assert_eq!(
+            check(0.4, 0.0, Relation::Near, Expected::Pass),
+            Status::Pass
+        );
     }
 
     #[test]
     fn one_sided_relations() {
-        assert_eq!(check(50.0, 100.0, Relation::AtMost, Expected::Pass), Status::Pass);
-        assert_eq!(check(102.0, 100.0, Relation::AtMost, Expected::Pass), Status::Fail);
-        assert_eq!(check(150.0, 100.0, Relation::AtLeast, Expected::Pass), Status::Pass);
-        assert_eq!(check(98.0, 100.0, Relation::AtLeast, Expected::Pass), Status::Fail);
+        assert_eq!(
+            check(50.0, 100.0, Relation::AtMost, Expected::Pass),
+            Status::Pass
+        );
+        assert_eq!(
+            check(102.0, 100.0, Relation::AtMost, Expected::Pass),
+            Status::Fail
+        );
+        assert_eq!(
+            check(150.0, 100.0, Relation::AtLeast, Expected::Pass),
+            Status::Pass
+        );
+        assert_eq!(
+            check(98.0, 100.0, Relation::AtLeast, Expected::Pass),
+            Status::Fail
+        );
     }
 
     #[test]
     fn known_discrepancy_that_passes_is_flagged() {
         let kd = || Expected::KnownDiscrepancy { cause: "x".into() };
-        assert_eq!(check(200.0, 100.0, Relation::Near, kd()), Status::KnownDiscrepancy);
-        assert_eq!(check(100.0, 100.0, Relation::Near, kd()), Status::UnexpectedPass);
+        assert_eq!(
+            check(200.0, 100.0, Relation::Near, kd()),
+            Status::KnownDiscrepancy
+        );
+        assert_eq!(
+            check(100.0, 100.0, Relation::Near, kd()),
+            Status::UnexpectedPass
+        );
         assert!(!Status::UnexpectedPass.as_expected());
     }
 
     #[test]
     fn nan_never_passes() {
-        assert_eq!(check(f64::NAN, 1.0, Relation::Near, Expected::Pass), Status::Fail);
-        assert_eq!(check(f64::NAN, 1.0, Relation::AtMost, Expected::Pass), Status::Fail);
+        assert_eq!(
+            check(f64::NAN, 1.0, Relation::Near, Expected::Pass),
+            Status::Fail
+        );
+        assert_eq!(
+            check(f64::NAN, 1.0, Relation::AtMost, Expected::Pass),
+            Status::Fail
+        );
     }
 }

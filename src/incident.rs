@@ -23,7 +23,9 @@ pub enum IncidentWave {
 impl IncidentWave {
     pub fn peak_pressure_pa(&self) -> f64 {
         match *self {
-            IncidentWave::Exponential { peak_pressure_pa, .. } => peak_pressure_pa,
+            IncidentWave::Exponential {
+                peak_pressure_pa, ..
+            } => peak_pressure_pa,
             IncidentWave::Step { peak_pressure_pa } => peak_pressure_pa,
         }
     }

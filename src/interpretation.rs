@@ -60,7 +60,9 @@ impl CfrpStacking {
             CfrpStacking::TwentyPliesSingleAngle => {
                 vec![45.0, 0.0, 0.0, 0.0, -45.0, 0.0, 0.0, 0.0, 90.0, 90.0]
             }
-            _ => vec![45.0, -45.0, 0.0, 0.0, 0.0, 45.0, -45.0, 0.0, 0.0, 0.0, 90.0, 90.0],
+            _ => vec![
+                45.0, -45.0, 0.0, 0.0, 0.0, 45.0, -45.0, 0.0, 0.0, 0.0, 90.0, 90.0,
+            ],
         };
         let mut full = half.clone();
         full.extend(half.iter().rev());
@@ -73,9 +75,15 @@ impl CfrpStacking {
 
     pub fn label(&self) -> &'static str {
         match self {
-            CfrpStacking::TwentyPliesSingleAngle => "20 plies [45/0/0/0/-45/0/0/0/90/90]S x 0.288 mm",
-            CfrpStacking::TwentyFourPliesStatedThickness => "24 plies [+-45/0/0/0/+-45/0/0/0/90/90]S x 0.288 mm",
-            CfrpStacking::TwentyFourPliesScaledThickness => "24 plies [+-45/0/0/0/+-45/0/0/0/90/90]S x 0.240 mm",
+            CfrpStacking::TwentyPliesSingleAngle => {
+                "20 plies [45/0/0/0/-45/0/0/0/90/90]S x 0.288 mm"
+            }
+            CfrpStacking::TwentyFourPliesStatedThickness => {
+                "24 plies [+-45/0/0/0/+-45/0/0/0/90/90]S x 0.288 mm"
+            }
+            CfrpStacking::TwentyFourPliesScaledThickness => {
+                "24 plies [+-45/0/0/0/+-45/0/0/0/90/90]S x 0.240 mm"
+            }
         }
     }
 }

@@ -9,20 +9,20 @@
 //! SI units throughout; every public quantity carries its unit in its name.
 
 pub mod added_mass;
+pub mod cases;
+pub mod cli;
+pub mod compare;
+pub mod error;
 pub mod fluid;
 pub mod incident;
 pub mod interpretation;
 pub mod laminate;
 pub mod navier;
+pub mod numfmt;
 pub mod paper;
 pub mod plate;
-pub mod similitude;
-pub mod compare;
-pub mod error;
 pub mod reference;
-pub mod numfmt;
-pub mod cases;
-pub mod taylor;
-pub mod scenario;
 pub mod report;
-pub mod cli;
+pub mod scenario;
+pub mod similitude;
+pub mod taylor;

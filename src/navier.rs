@@ -79,7 +79,8 @@ mod tests {
         for (m, n) in [(1, 1), (1, 3), (3, 1), (3, 3)] {
             let k = modal_stiffness_n_per_m3(&s, a, b, m, n, TwistCoupling::Reddy);
             let omega = (k / ms).sqrt();
-            let classical = PI * PI * ((m * m) as f64 / (a * a) + (n * n) as f64 / (b * b)) * (d / ms).sqrt();
+            let classical =
+                PI * PI * ((m * m) as f64 / (a * a) + (n * n) as f64 / (b * b)) * (d / ms).sqrt();
             assert!((omega / classical - 1.0).abs() < 1e-6, "mode ({m},{n})");
         }
     }

@@ -4,7 +4,13 @@
 /// `x` rounded to `digits` significant digits, in plain or scientific notation.
 pub fn sig(x: f64, digits: usize) -> String {
     if !x.is_finite() {
-        return if x.is_nan() { "NaN".into() } else if x > 0.0 { "inf".into() } else { "-inf".into() };
+        return if x.is_nan() {
+            "NaN".into()
+        } else if x > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
     }
     if x == 0.0 {
         return "0".into();
@@ -15,7 +21,13 @@ pub fn sig(x: f64, digits: usize) -> String {
         let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
         let s = format!("{x:.decimals$}");
         // Rounding may carry to the next power of ten; re-round once if so.
-        if s.trim_start_matches('-').replace('.', "").trim_start_matches('0').len() > digits && decimals > 0 {
+        if s.trim_start_matches('-')
+            .replace('.', "")
+            .trim_start_matches('0')
+            .len()
+            > digits
+            && decimals > 0
+        {
             let d = decimals - 1;
             return format!("{x:.d$}");
         }

@@ -44,7 +44,12 @@ impl Mode {
 pub fn odd_modes(per_direction: u32) -> Vec<Mode> {
     let odd = |k: u32| 2 * k + 1;
     (0..per_direction)
-        .flat_map(|i| (0..per_direction).map(move |j| Mode { m: odd(i), n: odd(j) }))
+        .flat_map(|i| {
+            (0..per_direction).map(move |j| Mode {
+                m: odd(i),
+                n: odd(j),
+            })
+        })
         .collect()
 }
 
@@ -100,7 +105,8 @@ impl Plate {
 
     /// In-air natural frequency f = √(Kmn/ms)/2π [Hz], Eq. (18).
     pub fn frequency_in_air_hz(&self, mode: Mode, reading: &Reading) -> f64 {
-        (self.modal_stiffness_n_per_m3(mode, reading) / self.areal_mass_kg_per_m2()).sqrt() / (2.0 * PI)
+        (self.modal_stiffness_n_per_m3(mode, reading) / self.areal_mass_kg_per_m2()).sqrt()
+            / (2.0 * PI)
     }
 
     /// In-water natural frequency f = √(Kmn/(ms + Mf_mn))/2π [Hz] (the wetted frequency of (C2)).
@@ -111,7 +117,8 @@ impl Plate {
         model: AddedMassModel,
         reading: &Reading,
     ) -> f64 {
-        let mass = self.areal_mass_kg_per_m2() + self.added_mass_kg_per_m2(fluid, mode, model, reading);
+        let mass =
+            self.areal_mass_kg_per_m2() + self.added_mass_kg_per_m2(fluid, mode, model, reading);
         (self.modal_stiffness_n_per_m3(mode, reading) / mass).sqrt() / (2.0 * PI)
     }
 }
@@ -126,13 +133,23 @@ pub struct ModeFrequencies {
 }
 
 /// Frequencies of the M × M odd modes (Table 3 layout for M = 2).
-pub fn mode_frequencies(plate: &Plate, fluid: &Fluid, per_direction: u32, reading: &Reading) -> Vec<ModeFrequencies> {
+pub fn mode_frequencies(
+    plate: &Plate,
+    fluid: &Fluid,
+    per_direction: u32,
+    reading: &Reading,
+) -> Vec<ModeFrequencies> {
     odd_modes(per_direction)
         .into_iter()
         .map(|mode| ModeFrequencies {
             mode,
             f_air_hz: plate.frequency_in_air_hz(mode, reading),
-            f_water_greenspon_hz: plate.frequency_in_water_hz(fluid, mode, AddedMassModel::Greenspon, reading),
+            f_water_greenspon_hz: plate.frequency_in_water_hz(
+                fluid,
+                mode,
+                AddedMassModel::Greenspon,
+                reading,
+            ),
             f_water_improved_hz: plate.frequency_in_water_hz(
                 fluid,
                 mode,
@@ -177,7 +194,14 @@ mod tests {
     fn swapping_sides_swaps_mode_indices() {
         let (p, q) = (steel(0.1, 0.25), steel(0.25, 0.1));
         let r = Reading::default();
-        let f = |pl: &Plate, m, n| pl.frequency_in_water_hz(&Fluid::SEA_WATER, Mode { m, n }, AddedMassModel::Greenspon, &r);
+        let f = |pl: &Plate, m, n| {
+            pl.frequency_in_water_hz(
+                &Fluid::SEA_WATER,
+                Mode { m, n },
+                AddedMassModel::Greenspon,
+                &r,
+            )
+        };
         assert!((f(&p, 1, 3) / f(&q, 3, 1) - 1.0).abs() < 1e-12);
     }
 

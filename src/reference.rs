@@ -17,7 +17,11 @@ impl PrintedValue {
     /// Parse a plain decimal ("-0.7", "1.300", "13258"); a trailing `%` is allowed and dropped.
     pub fn parse(text: &str) -> Option<PrintedValue> {
         let t = text.trim().trim_end_matches('%');
-        if t.is_empty() || !t.chars().all(|c| c.is_ascii_digit() || c == '.' || c == '-' || c == '+') {
+        if t.is_empty()
+            || !t
+                .chars()
+                .all(|c| c.is_ascii_digit() || c == '.' || c == '-' || c == '+')
+        {
             return None;
         }
         let value: f64 = t.parse().ok()?;
@@ -47,7 +51,9 @@ impl ReferenceTable {
             message,
         };
         if text.trim().is_empty() {
-            return Err(malformed("the file is empty: expected a header row and data rows".into()));
+            return Err(malformed(
+                "the file is empty: expected a header row and data rows".into(),
+            ));
         }
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
@@ -192,10 +198,15 @@ mod tests {
     fn errors_name_file_line_column_and_value() {
         let t = ReferenceTable::parse(Path::new("t.csv"), "a,b\n1,x\n").unwrap();
         let e = t.number(0, "b").unwrap_err().to_string();
-        assert_eq!(e, "t.csv:2: column `b`: value `x` is invalid: expected a finite number");
+        assert_eq!(
+            e,
+            "t.csv:2: column `b`: value `x` is invalid: expected a finite number"
+        );
         let e = t.number(0, "c").unwrap_err().to_string();
         assert!(e.contains("missing column `c`"), "{e}");
-        let e = ReferenceTable::parse(Path::new("h.csv"), "a,b\n").unwrap_err().to_string();
+        let e = ReferenceTable::parse(Path::new("h.csv"), "a,b\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("header but no data rows"), "{e}");
     }
 }

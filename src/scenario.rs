@@ -182,15 +182,27 @@ impl Validator<'_> {
         }
     }
     fn finite(&self, field: &str, v: f64) -> Result<f64, InputError> {
-        if v.is_finite() { Ok(v) } else { Err(self.err(field, v, "a finite number")) }
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(self.err(field, v, "a finite number"))
+        }
     }
     fn positive(&self, field: &str, v: f64) -> Result<f64, InputError> {
         let v = self.finite(field, v)?;
-        if v > 0.0 { Ok(v) } else { Err(self.err(field, v, "a number > 0")) }
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(field, v, "a number > 0"))
+        }
     }
     fn non_negative(&self, field: &str, v: f64) -> Result<f64, InputError> {
         let v = self.finite(field, v)?;
-        if v >= 0.0 { Ok(v) } else { Err(self.err(field, v, "a number ≥ 0")) }
+        if v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(self.err(field, v, "a number ≥ 0"))
+        }
     }
 }
 
@@ -213,7 +225,8 @@ impl Scenario {
             None => Fluid::SEA_WATER,
             Some(f) => Fluid {
                 density_kg_per_m3: v.positive("fluid.density", f.density.unwrap_or(1025.0))?,
-                sound_speed_m_per_s: v.positive("fluid.sound_speed", f.sound_speed.unwrap_or(1500.0))?,
+                sound_speed_m_per_s: v
+                    .positive("fluid.sound_speed", f.sound_speed.unwrap_or(1500.0))?,
             },
         };
         let load = raw.load.map(|l| parse_load(&v, l)).transpose()?;
@@ -255,9 +268,16 @@ impl Scenario {
 
     /// Load, structure and solver of a `simulate` scenario.
     pub fn simulation(&self) -> Result<(IncidentWave, &Structure, Solver), InputError> {
-        let load = self.load.ok_or_else(|| self.missing("load", "`simulate`"))?;
-        let structure = self.structure.as_ref().ok_or_else(|| self.missing("structure", "`simulate`"))?;
-        let solver = self.solver.ok_or_else(|| self.missing("solver", "`simulate`"))?;
+        let load = self
+            .load
+            .ok_or_else(|| self.missing("load", "`simulate`"))?;
+        let structure = self
+            .structure
+            .as_ref()
+            .ok_or_else(|| self.missing("structure", "`simulate`"))?;
+        let solver = self
+            .solver
+            .ok_or_else(|| self.missing("solver", "`simulate`"))?;
         if solver.cavitation && matches!(structure, Structure::Plate { .. }) {
             return Err(InputError::Field {
                 file: self.file.clone(),
@@ -282,7 +302,10 @@ fn parse_load(v: &Validator, l: RawLoad) -> Result<IncidentWave, InputError> {
         RawLoad::Step { peak_pressure } => IncidentWave::Step {
             peak_pressure_pa: v.positive("load.peak_pressure", peak_pressure)?,
         },
-        RawLoad::Tnt { charge_mass, standoff } => SimilitudeConstants::REID_1996.wave(
+        RawLoad::Tnt {
+            charge_mass,
+            standoff,
+        } => SimilitudeConstants::REID_1996.wave(
             v.positive("load.charge_mass", charge_mass)?,
             v.positive("load.standoff", standoff)?,
         ),
@@ -297,7 +320,8 @@ fn parse_structure(v: &Validator, s: RawStructure) -> Result<Structure, InputErr
             added_mass,
         } => Ok(Structure::Rigid(RigidPlate {
             areal_mass_kg_per_m2: v.positive("structure.areal_mass", areal_mass)?,
-            areal_stiffness_n_per_m3: v.non_negative("structure.areal_stiffness", areal_stiffness)?,
+            areal_stiffness_n_per_m3: v
+                .non_negative("structure.areal_stiffness", areal_stiffness)?,
             added_mass_kg_per_m2: v.positive("structure.added_mass", added_mass)?,
         })),
         RawStructure::Plate {
@@ -316,17 +340,32 @@ fn parse_structure(v: &Validator, s: RawStructure) -> Result<Structure, InputErr
                 return Err(v.err(
                     "structure.modes",
                     modes,
-                    &format!("an integer from 1 to {MAX_MODES_PER_DIRECTION} (odd modes per direction)"),
+                    &format!(
+                        "an integer from 1 to {MAX_MODES_PER_DIRECTION} (odd modes per direction)"
+                    ),
                 ));
             }
             let added_mass = match added_mass.as_str() {
                 "greenspon" => AddedMassModel::Greenspon,
                 "improved" => AddedMassModel::PAPER_IMPROVED,
-                other => return Err(v.err("structure.added_mass", other, "\"greenspon\" or \"improved\"")),
+                other => {
+                    return Err(v.err(
+                        "structure.added_mass",
+                        other,
+                        "\"greenspon\" or \"improved\"",
+                    ));
+                }
             };
-            let shear_correction = v.positive("structure.shear_correction", shear_correction.unwrap_or(5.0 / 6.0))?;
+            let shear_correction = v.positive(
+                "structure.shear_correction",
+                shear_correction.unwrap_or(5.0 / 6.0),
+            )?;
             if shear_correction > 1.0 {
-                return Err(v.err("structure.shear_correction", shear_correction, "a factor in (0, 1]"));
+                return Err(v.err(
+                    "structure.shear_correction",
+                    shear_correction,
+                    "a factor in (0, 1]",
+                ));
             }
             let laminate = parse_material(v, material)?;
             Ok(Structure::Plate {
@@ -354,7 +393,11 @@ fn parse_material(v: &Validator, m: RawMaterial) -> Result<Laminate, InputError>
             let e = v.positive("structure.material.youngs_modulus", youngs_modulus)?;
             let nu = v.finite("structure.material.poisson_ratio", poisson_ratio)?;
             if !(-1.0 < nu && nu < 0.5) {
-                return Err(v.err("structure.material.poisson_ratio", nu, "a Poisson ratio in (-1, 0.5)"));
+                return Err(v.err(
+                    "structure.material.poisson_ratio",
+                    nu,
+                    "a Poisson ratio in (-1, 0.5)",
+                ));
             }
             let h = v.positive("structure.material.thickness", thickness)?;
             Ok(Laminate::isotropic(e, nu, h))
@@ -379,11 +422,19 @@ fn parse_material(v: &Validator, m: RawMaterial) -> Result<Laminate, InputError>
             };
             // Positive-definite lamina compliance: |ν12| < √(E1/E2).
             if lamina.nu12.abs() >= (lamina.e1_pa / lamina.e2_pa).sqrt() {
-                return Err(v.err("structure.material.nu12", lamina.nu12, "|nu12| < sqrt(e1/e2) for a physical lamina"));
+                return Err(v.err(
+                    "structure.material.nu12",
+                    lamina.nu12,
+                    "|nu12| < sqrt(e1/e2) for a physical lamina",
+                ));
             }
             let ply = v.positive("structure.material.ply_thickness", ply_thickness)?;
             if angles_deg.is_empty() {
-                return Err(v.err("structure.material.angles_deg", "[]", "at least one ply angle"));
+                return Err(v.err(
+                    "structure.material.angles_deg",
+                    "[]",
+                    "at least one ply angle",
+                ));
             }
             for (i, a) in angles_deg.iter().enumerate() {
                 v.finite(&format!("structure.material.angles_deg[{i}]"), *a)?;
@@ -407,11 +458,19 @@ fn parse_solver(v: &Validator, s: RawSolver) -> Result<Solver, InputError> {
     let time_step_s = v.positive("solver.time_step", s.time_step)?;
     let duration_s = v.positive("solver.duration", s.duration)?;
     if time_step_s >= duration_s {
-        return Err(v.err("solver.time_step", time_step_s, &format!("a time step below solver.duration = {duration_s}")));
+        return Err(v.err(
+            "solver.time_step",
+            time_step_s,
+            &format!("a time step below solver.duration = {duration_s}"),
+        ));
     }
     let output_every = s.output_every.unwrap_or(1);
     if output_every < 1 {
-        return Err(v.err("solver.output_every", output_every, "an integer ≥ 1 (steps)"));
+        return Err(v.err(
+            "solver.output_every",
+            output_every,
+            "an integer ≥ 1 (steps)",
+        ));
     }
     let rows = duration_s / time_step_s / output_every as f64;
     if rows > MAX_OUTPUT_ROWS {
@@ -457,7 +516,9 @@ material = { kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, th
     #[test]
     fn misspelt_key_is_named() {
         let bad = PLATE.replace("length_y", "lenght_y");
-        let e = Scenario::parse(Path::new("p.toml"), &bad).unwrap_err().to_string();
+        let e = Scenario::parse(Path::new("p.toml"), &bad)
+            .unwrap_err()
+            .to_string();
         assert!(e.starts_with("p.toml: "), "{e}");
         assert!(e.contains("lenght_y"), "{e}");
     }
@@ -465,7 +526,12 @@ material = { kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, th
     #[test]
     fn negative_size_names_field_and_value() {
         let bad = PLATE.replace("length_x = 0.1", "length_x = -0.1");
-        let e = Scenario::parse(Path::new("p.toml"), &bad).unwrap_err().to_string();
-        assert_eq!(e, "p.toml: field `structure.length_x`: value `-0.1` is invalid: expected a number > 0");
+        let e = Scenario::parse(Path::new("p.toml"), &bad)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "p.toml: field `structure.length_x`: value `-0.1` is invalid: expected a number > 0"
+        );
     }
 }

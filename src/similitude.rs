@@ -53,7 +53,8 @@ impl SimilitudeConstants {
     };
 
     /// Every set the harness evaluates, the default first.
-    pub const ALL: [SimilitudeConstants; 3] = [Self::REID_1996, Self::COLE_1948, Self::SWISDAK_1978];
+    pub const ALL: [SimilitudeConstants; 3] =
+        [Self::REID_1996, Self::COLE_1948, Self::SWISDAK_1978];
 
     /// Peak pressure P0 [Pa] and decay time τ [s] of Eq. (2).
     pub fn wave(&self, charge_mass_kg: f64, standoff_m: f64) -> IncidentWave {

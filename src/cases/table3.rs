@@ -12,7 +12,9 @@ use super::{CaseOutput, Interpretation, ReadingScore, rms_and_max};
 use crate::added_mass::AddedMassModel;
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
 use crate::error::HarnessError;
-use crate::interpretation::{AspectCorrection, CfrpStacking, ImprovedModeFactor, Reading, TwistCoupling};
+use crate::interpretation::{
+    AspectCorrection, CfrpStacking, ImprovedModeFactor, Reading, TwistCoupling,
+};
 use crate::laminate::Lamina;
 use crate::numfmt::sig;
 use crate::paper;
@@ -45,7 +47,10 @@ struct Row {
 
 impl Row {
     fn label(&self) -> String {
-        format!("{} a/h={} [{},{}]", self.material, self.a_over_h, self.mode.m, self.mode.n)
+        format!(
+            "{} a/h={} [{},{}]",
+            self.material, self.a_over_h, self.mode.m, self.mode.n
+        )
     }
     fn provenance(&self, column: &str) -> String {
         format!(
@@ -166,7 +171,11 @@ fn reading_errors(
     let mut errors = Vec::new();
     for row in rows.iter().filter(|r| !only_cfrp || r.material == "cfrp") {
         let f = frequencies(&plate_for(row, stacking, FILE)?, row.mode, reading);
-        let printed = [row.air.value, row.water_original.value, row.water_improved.value];
+        let printed = [
+            row.air.value,
+            row.water_original.value,
+            row.water_improved.value,
+        ];
         for &c in columns {
             errors.push((f[c] - printed[c]) / printed[c]);
         }
@@ -188,13 +197,25 @@ fn interpretations(rows: &[Row]) -> Result<Vec<Interpretation>, HarnessError> {
     let mut out = Vec::new();
 
     let twist = [
-        ("K23 = (mnπ²/ab)(D11 + D66), as printed in (A6)", TwistCoupling::AsPrinted),
-        ("K23 = (mnπ²/ab)(D12 + D66), Reddy (2004)", TwistCoupling::Reddy),
+        (
+            "K23 = (mnπ²/ab)(D11 + D66), as printed in (A6)",
+            TwistCoupling::AsPrinted,
+        ),
+        (
+            "K23 = (mnπ²/ab)(D12 + D66), Reddy (2004)",
+            TwistCoupling::Reddy,
+        ),
     ];
     let mut readings = Vec::new();
     for (label, t) in twist {
-        let r = Reading { twist_coupling: t, ..d };
-        readings.push(score(label, reading_errors(rows, &r, stack, &[0, 1, 2], false)?));
+        let r = Reading {
+            twist_coupling: t,
+            ..d
+        };
+        readings.push(score(
+            label,
+            reading_errors(rows, &r, stack, &[0, 1, 2], false)?,
+        ));
     }
     out.push(Interpretation {
         question: "Eq. (A6) coupling term".into(),
@@ -204,13 +225,25 @@ fn interpretations(rows: &[Row]) -> Result<Vec<Interpretation>, HarnessError> {
     });
 
     let aspect = [
-        ("f(a/b) polynomial as printed, f(1) = 0.9898", AspectCorrection::AsPrinted),
-        ("f(a/b) normalized so that f(1) = 1", AspectCorrection::NormalizedToUnitSquare),
+        (
+            "f(a/b) polynomial as printed, f(1) = 0.9898",
+            AspectCorrection::AsPrinted,
+        ),
+        (
+            "f(a/b) normalized so that f(1) = 1",
+            AspectCorrection::NormalizedToUnitSquare,
+        ),
     ];
     let mut readings = Vec::new();
     for (label, a) in aspect {
-        let r = Reading { aspect_correction: a, ..d };
-        readings.push(score(label, reading_errors(rows, &r, stack, &[1, 2], false)?));
+        let r = Reading {
+            aspect_correction: a,
+            ..d
+        };
+        readings.push(score(
+            label,
+            reading_errors(rows, &r, stack, &[1, 2], false)?,
+        ));
     }
     out.push(Interpretation {
         question: "Eq. (26) aspect correction f(a/b) for a = b".into(),
@@ -220,12 +253,21 @@ fn interpretations(rows: &[Row]) -> Result<Vec<Interpretation>, HarnessError> {
     });
 
     let improved = [
-        ("Σ 64/(m n j² π⁴), as printed in (28)", ImprovedModeFactor::AsPrinted),
-        ("Σ 64/(m² n² j² π⁴), the square of (27)", ImprovedModeFactor::SquaredLikeEq27),
+        (
+            "Σ 64/(m n j² π⁴), as printed in (28)",
+            ImprovedModeFactor::AsPrinted,
+        ),
+        (
+            "Σ 64/(m² n² j² π⁴), the square of (27)",
+            ImprovedModeFactor::SquaredLikeEq27,
+        ),
     ];
     let mut readings = Vec::new();
     for (label, f) in improved {
-        let r = Reading { improved_mode_factor: f, ..d };
+        let r = Reading {
+            improved_mode_factor: f,
+            ..d
+        };
         readings.push(score(label, reading_errors(rows, &r, stack, &[2], false)?));
     }
     out.push(Interpretation {
@@ -237,10 +279,14 @@ fn interpretations(rows: &[Row]) -> Result<Vec<Interpretation>, HarnessError> {
 
     let mut readings = Vec::new();
     for s in CfrpStacking::ALL {
-        readings.push(score(s.label(), reading_errors(rows, &d, s, &[0, 1, 2], true)?));
+        readings.push(score(
+            s.label(),
+            reading_errors(rows, &d, s, &[0, 1, 2], true)?,
+        ));
     }
     out.push(Interpretation {
-        question: "CFRP stacking [±45/0/0/0/±45/0/0/0/90/90]S, \"20 plies of about 0.288 mm\"".into(),
+        question: "CFRP stacking [±45/0/0/0/±45/0/0/0/90/90]S, \"20 plies of about 0.288 mm\""
+            .into(),
         evidence: "the 24 CFRP analytical frequencies of Table 3".into(),
         readings,
         gated: 0,
@@ -267,7 +313,10 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             best,
             "1",
             Relation::AtMost,
-            Tolerance::absolute(0.0, "the gated reading must have the smallest RMS error of all readings"),
+            Tolerance::absolute(
+                0.0,
+                "the gated reading must have the smallest RMS error of all readings",
+            ),
             Expected::Pass,
         );
     }
@@ -282,8 +331,16 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         };
         let reproduced = [
             ("f_air_analytical_hz", row.air, "in air"),
-            ("f_water_original_hz", row.water_original, "in water, original added mass"),
-            ("f_water_improved_hz", row.water_improved, "in water, improved added mass"),
+            (
+                "f_water_original_hz",
+                row.water_original,
+                "in water, original added mass",
+            ),
+            (
+                "f_water_improved_hz",
+                row.water_improved,
+                "in water, improved added mass",
+            ),
         ];
         for (k, (column, printed, what)) in reproduced.iter().enumerate() {
             let reason = if row.material == "cfrp" {
@@ -313,9 +370,27 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         // Validation against LS-DYNA/USA: not reproduction. Expected outcome from the paper's
         // own printed discrepancy.
         let validated = [
-            (0, row.air_numerical, row.discrep_air, "f_air_numerical_hz", "in air"),
-            (1, row.water_numerical, row.discrep_original, "f_water_numerical_hz", "in water, original added mass"),
-            (2, row.water_numerical, row.discrep_improved, "f_water_numerical_hz", "in water, improved added mass"),
+            (
+                0,
+                row.air_numerical,
+                row.discrep_air,
+                "f_air_numerical_hz",
+                "in air",
+            ),
+            (
+                1,
+                row.water_numerical,
+                row.discrep_original,
+                "f_water_numerical_hz",
+                "in water, original added mass",
+            ),
+            (
+                2,
+                row.water_numerical,
+                row.discrep_improved,
+                "f_water_numerical_hz",
+                "in water, improved added mass",
+            ),
         ];
         for (k, numerical, paper_discrep, column, what) in validated {
             // The paper's own analytical value, relative to the numerical one as our tolerance is.
@@ -347,13 +422,32 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         // The printed discrepancy columns, recomputed from the printed frequencies.
         let recompute = |a: PrintedValue, n: PrintedValue| {
             let pct = (a.value - n.value) / a.value * 100.0;
-            let bound = 100.0 * (n.value / (a.value * a.value) * a.half_unit + n.half_unit / a.value);
+            let bound =
+                100.0 * (n.value / (a.value * a.value) * a.half_unit + n.half_unit / a.value);
             (pct, bound)
         };
         let discrep = [
-            (row.air, row.air_numerical, row.discrep_air, "discrep_air_pct", "Discrep. in air"),
-            (row.water_original, row.water_numerical, row.discrep_original, "discrep_original_pct", "Discrep. original"),
-            (row.water_improved, row.water_numerical, row.discrep_improved, "discrep_improved_pct", "Discrep. improved"),
+            (
+                row.air,
+                row.air_numerical,
+                row.discrep_air,
+                "discrep_air_pct",
+                "Discrep. in air",
+            ),
+            (
+                row.water_original,
+                row.water_numerical,
+                row.discrep_original,
+                "discrep_original_pct",
+                "Discrep. original",
+            ),
+            (
+                row.water_improved,
+                row.water_numerical,
+                row.discrep_improved,
+                "discrep_improved_pct",
+                "Discrep. improved",
+            ),
         ];
         let mut recomputed = Vec::new();
         for (j, (a, n, printed, column, what)) in discrep.into_iter().enumerate() {

@@ -66,7 +66,9 @@ fn declared(case: &str, column: &str) -> Expected {
         (_, "psi") => TAU_HIGH,
         _ => return Expected::Pass,
     };
-    Expected::KnownDiscrepancy { cause: cause.into() }
+    Expected::KnownDiscrepancy {
+        cause: cause.into(),
+    }
 }
 
 /// Worst-case change of the derived columns when each similitude constant moves by half a unit
@@ -159,7 +161,10 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         interpretation.readings[interpretation.supported()].rms_rel_error,
         "1",
         Relation::AtMost,
-        Tolerance::absolute(0.0, "the gated set must have the smallest RMS error of all sets"),
+        Tolerance::absolute(
+            0.0,
+            "the gated set must have the smallest RMS error of all sets",
+        ),
         Expected::Pass,
     );
 
@@ -223,7 +228,10 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         let psi_bound = psi * row.tau_ms.half_unit / row.tau_ms.value;
         checks.push(
             format!("case {} psi from printed tau", row.case),
-            format!("Table 4, case {}, columns \"tau_ms\" and \"psi\"; ψ = ρw·cw·τ/ms (Sec. 5.2.2)", row.case),
+            format!(
+                "Table 4, case {}, columns \"tau_ms\" and \"psi\"; ψ = ρw·cw·τ/ms (Sec. 5.2.2)",
+                row.case
+            ),
             psi,
             row.psi.value,
             "1",
@@ -235,15 +243,22 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             Expected::Pass,
         );
         let i0 = row.p0_mpa.value * 1e6 * tau_s;
-        let i0_bound = i0 * (row.p0_mpa.half_unit / row.p0_mpa.value + row.tau_ms.half_unit / row.tau_ms.value);
+        let i0_bound = i0
+            * (row.p0_mpa.half_unit / row.p0_mpa.value + row.tau_ms.half_unit / row.tau_ms.value);
         checks.push(
             format!("case {} I0 from printed P0 and tau", row.case),
-            format!("Table 4, case {}, columns \"p0_mpa\", \"tau_ms\", \"i0_ns_per_m2\"; I0 = P0·τ", row.case),
+            format!(
+                "Table 4, case {}, columns \"p0_mpa\", \"tau_ms\", \"i0_ns_per_m2\"; I0 = P0·τ",
+                row.case
+            ),
             i0,
             row.i0.value,
             "N·s/m²",
             Relation::Near,
-            Tolerance::absolute(i0_bound + row.i0.half_unit, "rounding of the printed P0 and τ propagated, plus the printed I0 rounding"),
+            Tolerance::absolute(
+                i0_bound + row.i0.half_unit,
+                "rounding of the printed P0 and τ propagated, plus the printed I0 rounding",
+            ),
             Expected::Pass,
         );
         let it = transferred_impulse_pa_s(row.i0.value, row.psi.value);
@@ -255,20 +270,32 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
                 / 2.0;
         checks.push(
             format!("case {} It from printed I0 and psi, Eq. (29)", row.case),
-            format!("Table 4, case {}, columns \"i0_ns_per_m2\", \"psi\", \"it_ns_per_m2\"; Eq. (29)", row.case),
+            format!(
+                "Table 4, case {}, columns \"i0_ns_per_m2\", \"psi\", \"it_ns_per_m2\"; Eq. (29)",
+                row.case
+            ),
             it,
             row.it.value,
             "N·s/m²",
             Relation::Near,
-            Tolerance::absolute(it_bound + row.it.half_unit, "rounding of the printed I0 and ψ propagated, plus the printed It rounding"),
+            Tolerance::absolute(
+                it_bound + row.it.half_unit,
+                "rounding of the printed I0 and ψ propagated, plus the printed It rounding",
+            ),
             Expected::Pass,
         );
     }
 
     // Diagnostic: the constants the printed columns imply.
-    let scaled: Vec<f64> = rows.iter().map(|r| r.charge_mass_kg.cbrt() / r.standoff_m).collect();
+    let scaled: Vec<f64> = rows
+        .iter()
+        .map(|r| r.charge_mass_kg.cbrt() / r.standoff_m)
+        .collect();
     let p0: Vec<f64> = rows.iter().map(|r| r.p0_mpa.value).collect();
-    let tau_per_cbrt: Vec<f64> = rows.iter().map(|r| r.tau_ms.value / r.charge_mass_kg.cbrt()).collect();
+    let tau_per_cbrt: Vec<f64> = rows
+        .iter()
+        .map(|r| r.tau_ms.value / r.charge_mass_kg.cbrt())
+        .collect();
     let (k1, a1) = power_fit(&scaled[1..], &p0[1..]);
     let (k2, a2) = power_fit(&scaled[1..], &tau_per_cbrt[1..]);
     let fit = format!(

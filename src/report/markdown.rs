@@ -69,7 +69,10 @@ pub fn render(outputs: &[CaseOutput]) -> String {
         md.push_str("Nowhere: every check passes.\n");
     }
     for o in outputs {
-        md.push_str(&format!("\n<a id=\"{}\"></a>\n\n## {}\n\n{}\n", o.name, o.title, o.reproduces));
+        md.push_str(&format!(
+            "\n<a id=\"{}\"></a>\n\n## {}\n\n{}\n",
+            o.name, o.title, o.reproduces
+        ));
         if !o.interpretations.is_empty() {
             md.push_str("\n### Interpretations\n\n| Question | Reading | RMS rel. error | Max rel. error | Evidence | |\n|---|---|---|---|---|---|\n");
             for i in &o.interpretations {
@@ -98,7 +101,12 @@ pub fn render(outputs: &[CaseOutput]) -> String {
             md.push_str(&format!("\n### {heading}\n\n{body}"));
         }
         for f in &o.figures {
-            md.push_str(&format!("\n![{}](figures/{})\n\n*{}*\n", cell(&f.caption), f.file_name, f.caption));
+            md.push_str(&format!(
+                "\n![{}](figures/{})\n\n*{}*\n",
+                cell(&f.caption),
+                f.file_name,
+                f.caption
+            ));
         }
         md.push_str("\n### Checks\n\n| Check | Paper | Ours | Difference | Tolerance | Verdict | Source | Tolerance reason |\n|---|---|---|---|---|---|---|---|\n");
         for r in &o.checks {

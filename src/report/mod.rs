@@ -15,12 +15,21 @@ pub const OWNED: [&str; 3] = ["VALIDATION.md", "checks.csv", "figures"];
 /// The report's files as (relative path, bytes).
 pub fn render(outputs: &[CaseOutput]) -> Vec<(PathBuf, Vec<u8>)> {
     let mut files = vec![
-        (PathBuf::from("VALIDATION.md"), markdown::render(outputs).into_bytes()),
-        (PathBuf::from("checks.csv"), checks_csv::render(outputs).into_bytes()),
+        (
+            PathBuf::from("VALIDATION.md"),
+            markdown::render(outputs).into_bytes(),
+        ),
+        (
+            PathBuf::from("checks.csv"),
+            checks_csv::render(outputs).into_bytes(),
+        ),
     ];
     for o in outputs {
         for f in &o.figures {
-            files.push((Path::new("figures").join(&f.file_name), f.svg.clone().into_bytes()));
+            files.push((
+                Path::new("figures").join(&f.file_name),
+                f.svg.clone().into_bytes(),
+            ));
         }
     }
     files

@@ -1,0 +1,141 @@
+//! The CLI through the real binary: exit codes, messages, determinism of `validate`.
+use std::path::Path;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_undex-daa"))
+}
+
+fn scenario(dir: &Path, name: &str, text: &str) -> std::path::PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+const PLATE: &str = r#"
+[structure]
+kind = "plate"
+length_x = 0.1
+length_y = 0.1
+density = 7800
+modes = 2
+added_mass = "improved"
+material = { kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, thickness = 5.76e-3 }
+"#;
+
+#[test]
+fn modes_prints_table3_layout_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = scenario(dir.path(), "steel.toml", PLATE);
+    let out = bin().arg("modes").arg(&p).output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz"
+    );
+    assert_eq!(lines.len(), 5);
+    assert!(lines[1].starts_with("1,1,2747."), "{}", lines[1]);
+    assert!(
+        lines[2].starts_with("1,3,")
+            && lines[3].starts_with("3,1,")
+            && lines[4].starts_with("3,3,")
+    );
+}
+
+fn expect_input_error(args: &[&str], needles: &[&str]) {
+    let out = bin().args(args).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "`{n}` not in: {err}");
+    }
+}
+
+#[test]
+fn modes_bad_input_names_file_field_and_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("nope.toml");
+    expect_input_error(
+        &["modes", missing.to_str().unwrap()],
+        &["nope.toml", "cannot read"],
+    );
+    let p = scenario(dir.path(), "typo.toml", &PLATE.replace("density", "densty"));
+    expect_input_error(&["modes", p.to_str().unwrap()], &["typo.toml", "densty"]);
+    let p = scenario(
+        dir.path(),
+        "neg.toml",
+        &PLATE.replace("length_y = 0.1", "length_y = -2"),
+    );
+    expect_input_error(
+        &["modes", p.to_str().unwrap()],
+        &["neg.toml", "structure.length_y", "-2", "> 0"],
+    );
+}
+
+#[test]
+fn unknown_case_and_subcommand_exit_2() {
+    expect_input_error(&["run", "table99"], &["unknown case `table99`", "table3"]);
+    let out = bin().arg("frobnicate").output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn validate_is_deterministic_and_matches_committed_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    for d in [&a, &b] {
+        let out = bin().arg("validate").arg("--out").arg(d).output().unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    for f in ["VALIDATION.md", "checks.csv"] {
+        let x = std::fs::read(a.join(f)).unwrap();
+        assert_eq!(
+            x,
+            std::fs::read(b.join(f)).unwrap(),
+            "{f} differs between two runs"
+        );
+        let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("report").join(f);
+        assert_eq!(
+            String::from_utf8_lossy(&x),
+            String::from_utf8_lossy(&std::fs::read(&committed).unwrap()),
+            "report/{f} is stale: run `cargo run --release -- validate` and commit report/"
+        );
+    }
+}
+
+#[test]
+fn validate_keeps_files_it_does_not_own() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("r");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    std::fs::write(out_dir.join("TIMING.md"), "timings").unwrap();
+    std::fs::write(out_dir.join("VALIDATION.md"), "old").unwrap();
+    let out = bin()
+        .arg("validate")
+        .arg("--out")
+        .arg(&out_dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("TIMING.md")).unwrap(),
+        "timings"
+    );
+    assert_ne!(
+        std::fs::read_to_string(out_dir.join("VALIDATION.md")).unwrap(),
+        "old"
+    );
+}
