@@ -50,6 +50,14 @@ pub enum Command {
         #[arg(long)]
         reference: Option<PathBuf>,
     },
+    /// Integrate a scenario; CSV t_s,w_m,v_m_per_s,a_m_per_s2,p_total_pa at the plate centre.
+    Simulate {
+        /// Scenario TOML with [load], [structure] and [solver].
+        scenario: PathBuf,
+        /// Write the CSV here (atomically) instead of stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// In-air and in-water frequencies of the plate of a scenario file (CSV on stdout).
     Modes {
         /// Scenario TOML with a [structure] of kind "plate".
@@ -130,6 +138,25 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             } else {
                 1
             })
+        }
+        Command::Simulate { scenario, out } => {
+            let s = Scenario::load(&scenario)?;
+            let (wave, structure, solver) = s.simulation()?;
+            let system = crate::simulate::system_for(s.fluid, wave, structure);
+            let history = crate::simulate::simulate(&system, &solver, &[])
+                .map_err(|e| anyhow::anyhow!("{}: {e}", scenario.display()))?;
+            let csv = crate::simulate::to_csv(&history);
+            match out {
+                Some(path) => report::write_file_atomic(&path, csv.as_bytes())?,
+                None => {
+                    use std::io::Write;
+                    let stdout = std::io::stdout();
+                    let mut lock = stdout.lock();
+                    // A closed pipe (e.g. `| head`) is not an error worth a panic.
+                    let _ = lock.write_all(csv.as_bytes());
+                }
+            }
+            Ok(0)
         }
         Command::Modes { scenario } => {
             let s = Scenario::load(&scenario)?;

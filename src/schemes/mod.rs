@@ -1,0 +1,107 @@
+//! Time schemes for the DAA1 modal system ([`crate::daa1`]): the paper's NSFD (Eqs. (15)–(16),
+//! (25a)–(25d)), classical RK4, and the exact exponential integrator used as the verification
+//! reference. All three share the state layout (structure of arrays over modes) and the
+//! cavitation clamp, and precompute every per-mode coefficient so the step loop has no
+//! transcendental call and no allocation.
+
+pub mod exact;
+pub mod nsfd;
+pub mod rk4;
+
+use crate::daa1::ModalSystem;
+use crate::scenario::Scheme;
+
+/// Modal state, one entry per mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalStates {
+    pub w_m: Vec<f64>,
+    pub v_m_per_s: Vec<f64>,
+    pub p_pa: Vec<f64>,
+}
+
+impl ModalStates {
+    /// W = V = 0, p = c·P0 (Sec. 2.1).
+    pub fn initial(system: &ModalSystem) -> ModalStates {
+        let n = system.modes.len();
+        let p0 = system.wave.peak_pressure_pa();
+        ModalStates {
+            w_m: vec![0.0; n],
+            v_m_per_s: vec![0.0; n],
+            p_pa: system
+                .modes
+                .iter()
+                .map(|m| m.load_coefficient * p0)
+                .collect(),
+        }
+    }
+}
+
+/// Incident pressure and its rate at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Incident {
+    pub pressure_pa: f64,
+    pub rate_pa_per_s: f64,
+}
+
+impl Incident {
+    pub fn at(system: &ModalSystem, t_s: f64) -> Incident {
+        Incident {
+            pressure_pa: system.wave.pressure_pa(t_s),
+            rate_pa_per_s: system.wave.pressure_rate_pa_per_s(t_s),
+        }
+    }
+}
+
+/// sin(x)/x, exact to rounding for all x.
+pub(crate) fn sinc(x: f64) -> f64 {
+    if x.abs() < 1e-4 {
+        1.0 - x * x / 6.0
+    } else {
+        x.sin() / x
+    }
+}
+
+/// (1 − e^(−x))/x, exact to rounding for all x ≥ 0.
+pub(crate) fn one_minus_exp_over(x: f64) -> f64 {
+    if x.abs() < 1e-8 {
+        1.0 - x / 2.0
+    } else {
+        -(-x).exp_m1() / x
+    }
+}
+
+/// One configured scheme, ready to step a system.
+#[derive(Debug, Clone)]
+pub enum Stepper {
+    Nsfd(nsfd::Nsfd),
+    Rk4(rk4::Rk4),
+    Exact(exact::Exact),
+}
+
+impl Stepper {
+    pub fn new(scheme: Scheme, system: &ModalSystem, time_step_s: f64) -> Stepper {
+        match scheme {
+            Scheme::Nsfd => Stepper::Nsfd(nsfd::Nsfd::new(system, time_step_s)),
+            Scheme::Rk4 => Stepper::Rk4(rk4::Rk4::new(system, time_step_s)),
+            Scheme::Exact => Stepper::Exact(exact::Exact::new(system, time_step_s)),
+        }
+    }
+
+    /// Advance every mode from t_n to t_n + Δt.
+    pub fn step(&mut self, system: &ModalSystem, states: &mut ModalStates, t_n_s: f64) {
+        match self {
+            Stepper::Nsfd(s) => s.step(system, states, t_n_s),
+            Stepper::Rk4(s) => s.step(system, states, t_n_s),
+            Stepper::Exact(s) => s.step(system, states, t_n_s),
+        }
+    }
+
+    /// Right-hand-side evaluations per mode and step (RK4: 4; NSFD and exact: none — they use
+    /// precomputed closed-form coefficients).
+    pub fn function_evaluations_per_step(&self) -> u32 {
+        match self {
+            Stepper::Rk4(_) => 4,
+            _ => 0,
+        }
+    }
+}

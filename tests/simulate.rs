@@ -1,0 +1,158 @@
+//! `simulate` through the real binary: every example scenario reproduces its paper case as built
+//! directly from the library's paper inputs, the CSV is deterministic and well-formed.
+use std::path::Path;
+use std::process::Command;
+use undex_daa::added_mass::AddedMassModel;
+use undex_daa::daa1::ModalSystem;
+use undex_daa::fluid::Fluid;
+use undex_daa::incident::IncidentWave;
+use undex_daa::interpretation::{CfrpStacking, Reading};
+use undex_daa::paper;
+use undex_daa::scenario::{RigidPlate, Scheme, Solver};
+use undex_daa::simulate::simulate;
+
+fn run_cli(file: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/scenarios")
+        .join(file);
+    let out = Command::new(env!("CARGO_BIN_EXE_undex-daa"))
+        .arg("simulate")
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn parse(csv: &str) -> Vec<[f64; 5]> {
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("t_s,w_m,v_m_per_s,a_m_per_s2,p_total_pa")
+    );
+    lines
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split(',')
+                .map(|x| x.parse().expect("numeric cell"))
+                .collect();
+            [v[0], v[1], v[2], v[3], v[4]]
+        })
+        .collect()
+}
+
+fn compare(file: &str, system: ModalSystem, solver: Solver) {
+    let csv = run_cli(file);
+    assert_eq!(csv, run_cli(file), "{file}: output is not deterministic");
+    let rows = parse(&csv);
+    let h = simulate(&system, &solver, &[]).unwrap();
+    assert_eq!(rows.len(), h.samples.len(), "{file}");
+    assert_eq!(rows[0][0], 0.0);
+    let scale = h.samples.iter().map(|s| s.w_m.abs()).fold(0.0, f64::max);
+    for (r, s) in rows.iter().zip(&h.samples) {
+        // 10 significant digits in the CSV.
+        assert!((r[1] - s.w_m).abs() <= 1e-9 * scale, "{file} t = {}", s.t_s);
+        assert!((r[0] - s.t_s).abs() <= 1e-9 * s.t_s.max(1e-12));
+    }
+}
+
+fn solver(dt: f64, duration: f64, cavitation: bool) -> Solver {
+    Solver {
+        scheme: Scheme::Nsfd,
+        time_step_s: dt,
+        duration_s: duration,
+        cavitation,
+        output_every: 10,
+    }
+}
+
+#[test]
+fn rigid_plate_example_reproduces_sec_3_1() {
+    let ms = 1500.0 * 0.01;
+    let system = ModalSystem::rigid(
+        Fluid::RIGID_CASE_WATER,
+        IncidentWave::Exponential {
+            peak_pressure_pa: 75e6,
+            decay_time_s: 0.21e-3,
+        },
+        &RigidPlate {
+            areal_mass_kg_per_m2: ms,
+            areal_stiffness_n_per_m3: 4.0 * 4.5e6 / (0.167 * 0.167),
+            added_mass_kg_per_m2: 6.25 * ms,
+        },
+    );
+    compare("rigid_plate.toml", system, solver(1e-7, 4e-3, true));
+}
+
+#[test]
+fn steel_step_example_reproduces_sec_3_2() {
+    let system = ModalSystem::plate(
+        paper::SEA_WATER,
+        IncidentWave::Step {
+            peak_pressure_pa: 2.5e6,
+        },
+        &paper::steel_plate(paper::THICK_SIDE_M),
+        6,
+        AddedMassModel::Greenspon,
+        &Reading::default(),
+    );
+    compare("steel_step.toml", system, solver(1e-7, 1e-3, false));
+}
+
+#[test]
+fn cfrp_example_reproduces_sec_3_3() {
+    let system = ModalSystem::plate(
+        paper::SEA_WATER,
+        IncidentWave::Exponential {
+            peak_pressure_pa: 1.5e6,
+            decay_time_s: 1.3e-3,
+        },
+        &paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default()),
+        12,
+        AddedMassModel::Greenspon,
+        &Reading::default(),
+    );
+    compare("cfrp_exponential.toml", system, solver(1e-7, 1e-3, false));
+}
+
+#[test]
+fn simulate_writes_out_file_and_rejects_plate_cavitation() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/steel_step.toml");
+    let out_file = dir.path().join("steel.csv");
+    let out = Command::new(env!("CARGO_BIN_EXE_undex-daa"))
+        .args([
+            "simulate",
+            src.to_str().unwrap(),
+            "--out",
+            out_file.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        std::fs::read_to_string(&out_file)
+            .unwrap()
+            .starts_with("t_s,w_m,")
+    );
+    let text = std::fs::read_to_string(&src)
+        .unwrap()
+        .replace("cavitation = false", "cavitation = true");
+    let bad = dir.path().join("cav.toml");
+    std::fs::write(&bad, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_undex-daa"))
+        .args(["simulate", bad.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cav.toml") && err.contains("solver.cavitation"),
+        "{err}"
+    );
+}
