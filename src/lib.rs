@@ -30,3 +30,5 @@ pub mod similitude;
 pub mod simulate;
 pub mod taylor;
 pub mod verification;
+pub mod stress;
+pub mod two_step;

@@ -1,0 +1,106 @@
+//! The analytical two-step approach of Appendix C (Sone Oo et al. 2020), the "previous" model
+//! the paper improves on: Taylor's impulsive velocity, then the free in-water vibration.
+//!
+//! ```text
+//! vi  = 2 (P0 τ / ms) ψ^(−ψ/(ψ−1))                          (C1)
+//! Wmn = 2 A_mn vi sin(ωmn t)/ωmn,   2 A_mn = 16/(mnπ²)      (C2)
+//! ωmn = √(Kmn/(ms + Mf_mn)),  Mf_mn by Eq. (26)
+//! ```
+
+use crate::added_mass::AddedMassModel;
+use crate::fluid::Fluid;
+use crate::incident::IncidentWave;
+use crate::interpretation::Reading;
+use crate::plate::{Plate, odd_modes};
+use crate::taylor::impulse_reduction_factor;
+
+/// Peak central deflection and peak strain energy of the two-step approach.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoStepPeaks {
+    /// vi [m/s], Eq. (C1).
+    pub impulsive_velocity_m_per_s: f64,
+    pub peak_deflection_m: f64,
+    pub peak_deflection_time_s: f64,
+    pub peak_strain_energy_j: f64,
+}
+
+/// Evaluate (C1)–(C2) for an exponential wave; `added_mass` is Greenspon in Appendix C.
+/// The peaks are searched on `samples` points over 1.5 wet fundamental periods.
+pub fn two_step(
+    fluid: &Fluid,
+    wave: &IncidentWave,
+    plate: &Plate,
+    per_direction: u32,
+    added_mass: AddedMassModel,
+    reading: &Reading,
+    samples: usize,
+) -> Option<TwoStepPeaks> {
+    let IncidentWave::Exponential {
+        peak_pressure_pa,
+        decay_time_s,
+    } = *wave
+    else {
+        return None;
+    };
+    let ms = plate.areal_mass_kg_per_m2();
+    let psi = fluid.fsi_parameter(decay_time_s, ms);
+    let vi = 2.0 * peak_pressure_pa * decay_time_s / ms * impulse_reduction_factor(psi);
+    let modes: Vec<(f64, f64, f64, f64)> = odd_modes(per_direction)
+        .into_iter()
+        .map(|mode| {
+            let k = plate.modal_stiffness_n_per_m3(mode, reading);
+            let mf = plate.added_mass_kg_per_m2(fluid, mode, added_mass, reading);
+            let omega = (k / (ms + mf)).sqrt();
+            let phi = mode.shape(plate, plate.length_x_m / 2.0, plate.length_y_m / 2.0);
+            let amplitude = mode.uniform_load_coefficient() * vi / omega;
+            (omega, amplitude, phi, 0.5 * k * plate.area_m2() / 4.0)
+        })
+        .collect();
+    let period = 2.0 * std::f64::consts::PI / modes[0].0;
+    let (mut peak_w, mut peak_t, mut peak_u) = (f64::NEG_INFINITY, 0.0, 0.0f64);
+    for i in 0..=samples {
+        let t = 1.5 * period * i as f64 / samples as f64;
+        let (mut w, mut u) = (0.0, 0.0);
+        for (omega, amp, phi, e) in &modes {
+            let wk = amp * (omega * t).sin();
+            w += phi * wk;
+            u += e * wk * wk;
+        }
+        if w > peak_w {
+            peak_w = w;
+            peak_t = t;
+        }
+        peak_u = peak_u.max(u);
+    }
+    Some(TwoStepPeaks {
+        impulsive_velocity_m_per_s: vi,
+        peak_deflection_m: peak_w,
+        peak_deflection_time_s: peak_t,
+        peak_strain_energy_j: peak_u,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::paper;
+
+    #[test]
+    fn one_mode_two_step_is_a_sine_with_known_amplitude() {
+        let plate = paper::steel_plate(0.1);
+        let wave = IncidentWave::Exponential {
+            peak_pressure_pa: 1e6,
+            decay_time_s: 1e-4,
+        };
+        let r = Reading::default();
+        let p = two_step(&paper::SEA_WATER, &wave, &plate, 1, AddedMassModel::Greenspon, &r, 20_000).unwrap();
+        let mode = crate::plate::Mode { m: 1, n: 1 };
+        let ms = plate.areal_mass_kg_per_m2();
+        let omega = 2.0 * std::f64::consts::PI * plate.frequency_in_water_hz(&paper::SEA_WATER, mode, AddedMassModel::Greenspon, &r);
+        let expected = mode.uniform_load_coefficient() * p.impulsive_velocity_m_per_s / omega;
+        assert!((p.peak_deflection_m / expected - 1.0).abs() < 1e-6);
+        assert!((p.peak_deflection_time_s * omega - std::f64::consts::FRAC_PI_2).abs() < 1e-3);
+        let psi = paper::SEA_WATER.fsi_parameter(1e-4, ms);
+        assert!((p.impulsive_velocity_m_per_s - 2.0 * 1e6 * 1e-4 / ms * psi.powf(-psi / (psi - 1.0))).abs() < 1e-12);
+    }
+}
