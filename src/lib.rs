@@ -32,3 +32,5 @@ pub mod taylor;
 pub mod verification;
 pub mod stress;
 pub mod two_step;
+pub mod curves;
+pub mod figure;

@@ -2,6 +2,8 @@
 //! tolerance of each, in one module named after its source, and returns a [`CaseOutput`] that
 //! the report, the CLI and the tests all consume.
 
+pub mod rigid_plate;
+pub mod support;
 pub mod table3;
 pub mod table4;
 
@@ -61,6 +63,8 @@ pub struct CaseOutput {
     pub interpretations: Vec<Interpretation>,
     pub figures: Vec<Figure>,
     pub notes: Vec<String>,
+    /// The paper's claims this case tests (or cannot test), for the claims ledger.
+    pub claims: Vec<support::Claim>,
 }
 
 impl CaseOutput {
@@ -98,6 +102,11 @@ pub struct Case {
 /// Every case `validate` runs, in report order.
 pub fn registry() -> Vec<Case> {
     vec![
+        Case {
+            name: rigid_plate::NAME,
+            title: rigid_plate::TITLE,
+            run: rigid_plate::run_case,
+        },
         Case {
             name: table3::NAME,
             title: table3::TITLE,

@@ -513,6 +513,80 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
          \"recomputed\" uses the paper's printed frequencies; the value in parentheses uses ours.\n",
     );
 
+    // Claims of the prose about Table 3.
+    let mut claims = Vec::new();
+    let mut min_ratio = f64::INFINITY;
+    let (mut err_orig, mut err_impr) = (Vec::new(), Vec::new());
+    for row in &rows {
+        let f = frequencies(&plate_for(row, CfrpStacking::default(), FILE)?, row.mode, &reading);
+        min_ratio = min_ratio.min(f[1] / f[0]).min(f[2] / f[0]);
+        err_orig.push((f[1] - row.water_numerical.value) / row.water_numerical.value);
+        err_impr.push((f[2] - row.water_numerical.value) / row.water_numerical.value);
+    }
+    let halving = "water-added mass halves some in-air frequencies";
+    checks.push(
+        halving,
+        "Sec. 4.2: \"the inclusion of water-added mass decreases the in-air natural frequencies to half or even more than half in some cases\"",
+        min_ratio,
+        0.5,
+        "1",
+        Relation::AtMost,
+        Tolerance::absolute(0.0, "a one-sided claim: the smallest in-water/in-air ratio must be ≤ 0.5"),
+        Expected::Pass,
+    );
+    claims.push(super::support::Claim::tested(
+        "Sec. 4.2",
+        "the inclusion of water-added mass decreases the in-air natural frequencies to half or even more than half in some cases",
+        halving,
+    ));
+    let improves = "improved added mass is closer to LS-DYNA/USA than Greenspon";
+    checks.push(
+        improves,
+        "Sec. 4.2: \"using the improved formulation of water-added mass, Eq. (28), could bring an improvement to the natural frequencies\"; RMS relative error against the 16 numerical in-water frequencies",
+        rms_and_max(&err_impr).0,
+        rms_and_max(&err_orig).0,
+        "1",
+        Relation::AtMost,
+        Tolerance::absolute(0.0, "a one-sided claim: RMS error with Eq. (28) must not exceed that with Eq. (26)"),
+        Expected::Pass,
+    );
+    claims.push(super::support::Claim::tested(
+        "Sec. 4.2",
+        "using the improved formulation of water-added mass, Eq. (28), could bring an improvement to the natural frequencies of the steel and composite plates",
+        improves,
+    ));
+    // "LS-DYNA ... larger water-added mass ... relative error of about 12% for mode [1,1]" (thick
+    // CFRP): the added mass LS-DYNA implies, from its own in-air and in-water frequencies.
+    let thick_cfrp_11 = rows
+        .iter()
+        .find(|r| r.material == "cfrp" && r.a_over_h == "17" && r.mode == Mode { m: 1, n: 1 })
+        .ok_or_else(|| crate::error::InputError::Malformed {
+            file: FILE.into(),
+            message: "no row cfrp a/h = 17 [1,1]".into(),
+        })?;
+    let cfrp_thick = paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
+    let ms = cfrp_thick.areal_mass_kg_per_m2();
+    let mf_lsdyna = ms * ((thick_cfrp_11.air_numerical.value / thick_cfrp_11.water_numerical.value).powi(2) - 1.0);
+    let mf_greenspon = cfrp_thick.added_mass_kg_per_m2(&paper::SEA_WATER, Mode { m: 1, n: 1 }, AddedMassModel::Greenspon, &reading);
+    let gap = "LS-DYNA/USA added mass above Greenspon, thick CFRP [1,1]";
+    checks.push(
+        gap,
+        "Sec. 3.3: \"LS-DYNA/USA (DAA1) is found to have a larger water-added mass compared to ... (Greenspon 1961), with a relative error of about 12% for mode [1,1]\"; LS-DYNA's added mass inferred from Table 3 as ms((f_air/f_water)² − 1) with its numerical frequencies",
+        (mf_lsdyna - mf_greenspon) / mf_lsdyna * 100.0,
+        12.0,
+        "%",
+        Relation::Near,
+        Tolerance::absolute(1.0, "stated \"about 12%\": ±1 unit of the last digit"),
+        Expected::KnownDiscrepancy {
+            cause: "12 % is the in-water frequency discrepancy of Table 3 for this mode ((1330 − 1172)/1330); the added-mass gap the same table implies is about 20 %".into(),
+        },
+    );
+    claims.push(super::support::Claim::tested(
+        "Sec. 3.3",
+        "LS-DYNA/USA (DAA1) is found to have a larger water-added mass compared to the water-added mass given by (Greenspon 1961), with a relative error of about 12% for mode [1,1]",
+        gap,
+    ));
+
     // The couplings the Navier solution neglects.
     let cfrp = paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default()).section();
     let couplings = format!(
@@ -552,5 +626,6 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             "Validation columns compare with LS-DYNA/USA, an independent numerical model: agreement there is validation of the model, not reproduction of the paper.".into(),
             "ν23 of Table 2 does not enter FSDT with k = 5/6: G23 is used directly.".into(),
         ],
+        claims,
     })
 }

@@ -326,5 +326,6 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         interpretations: vec![interpretation],
         figures: Vec::new(),
         notes: vec![],
+        claims: vec![],
     })
 }

@@ -68,6 +68,20 @@ pub fn render(outputs: &[CaseOutput]) -> String {
     if !any {
         md.push_str("Nowhere: every check passes.\n");
     }
+    md.push_str("\n## Claims ledger\n\nEvery claim of the paper's prose that our models can speak to, with its verdict: *supported* (the check passes), *contradicted* (a declared discrepancy, measurement given), or *not testable* without the LS-DYNA/USA data.\n\n| Case | Section | Claim | Verdict | Measurement |\n|---|---|---|---|---|\n");
+    for o in outputs {
+        for c in &o.claims {
+            let (verdict, measurement) = crate::cases::support::claim_verdict(c, &o.checks);
+            md.push_str(&format!(
+                "| {} | {} | \"{}\" | **{}** | {} |\n",
+                o.name,
+                cell(&c.section),
+                cell(&c.quote),
+                verdict,
+                cell(&measurement)
+            ));
+        }
+    }
     for o in outputs {
         md.push_str(&format!(
             "\n<a id=\"{}\"></a>\n\n## {}\n\n{}\n",

@@ -1,0 +1,368 @@
+//! What the dynamic cases share: the prose values of `reference/paper/prose_values.csv` with
+//! the tolerance their wording implies, the claims ledger, and the digitized-figure slots whose
+//! curve checks run as soon as a WebPlotDigitizer export is placed in `reference/digitized/`.
+
+use super::Figure;
+use crate::compare::{CheckList, CheckRecord, Expected, Relation, Status, Tolerance};
+use crate::curves::{Curve, metrics};
+use crate::error::{HarnessError, InputError};
+use crate::numfmt::sig;
+use crate::reference::{PrintedValue, ReferenceStore, ReferenceTable};
+use serde::Deserialize;
+use std::path::Path;
+
+/// A number the paper's prose states.
+#[derive(Debug, Clone)]
+pub struct ProseValue {
+    pub id: String,
+    pub printed: PrintedValue,
+    pub unit: String,
+    pub section: String,
+    pub wording: String,
+    pub quote: String,
+}
+
+impl ProseValue {
+    /// Tolerance implied by the wording: a number stated exactly carries ½ unit of its last
+    /// digit; one stated "about"/"approximately" (read off a plot by the authors) is taken as
+    /// good to one full unit of its last digit.
+    pub fn tolerance(&self, to_si: f64) -> Tolerance {
+        let unit = 2.0 * self.printed.half_unit;
+        match self.wording.as_str() {
+            "exact" => Tolerance::absolute(self.printed.half_unit * to_si, format!("stated as {} {}: ±½ unit of the last digit", self.printed.value, self.unit)),
+            w => Tolerance::absolute(unit * to_si, format!("stated \"{w}\" {} {}: ±1 unit of the last digit", self.printed.value, self.unit)),
+        }
+    }
+
+    pub fn source(&self) -> String {
+        format!("{}, prose: \"{}\" (reference/paper/prose_values.csv id {})", self.section, self.quote, self.id)
+    }
+}
+
+/// All prose values.
+pub fn prose_values(store: &ReferenceStore) -> Result<Vec<ProseValue>, HarnessError> {
+    let t = store.table("paper/prose_values.csv")?;
+    (0..t.rows.len())
+        .map(|i| {
+            Ok(ProseValue {
+                id: t.text(i, "id")?.into(),
+                printed: t.printed(i, "value")?,
+                unit: t.text(i, "unit")?.into(),
+                section: t.text(i, "section")?.into(),
+                wording: t.text(i, "wording")?.into(),
+                quote: t.text(i, "quote")?.into(),
+            })
+        })
+        .collect()
+}
+
+pub fn prose(values: &[ProseValue], id: &str) -> Result<ProseValue, HarnessError> {
+    values.iter().find(|v| v.id == id).cloned().ok_or_else(|| {
+        InputError::Malformed {
+            file: "reference/paper/prose_values.csv".into(),
+            message: format!("no row with id `{id}`"),
+        }
+        .into()
+    })
+}
+
+/// Verdict of a claim in the ledger.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ClaimVerdict {
+    /// Tested by the named check of this case.
+    Tested { check: String },
+    NotTestable { reason: String },
+}
+
+/// One claim of the paper's prose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Claim {
+    pub section: String,
+    pub quote: String,
+    pub verdict: ClaimVerdict,
+}
+
+impl Claim {
+    pub fn tested(section: &str, quote: &str, check: &str) -> Claim {
+        Claim {
+            section: section.into(),
+            quote: quote.into(),
+            verdict: ClaimVerdict::Tested { check: check.into() },
+        }
+    }
+    pub fn untestable(section: &str, quote: &str, reason: &str) -> Claim {
+        Claim {
+            section: section.into(),
+            quote: quote.into(),
+            verdict: ClaimVerdict::NotTestable { reason: reason.into() },
+        }
+    }
+}
+
+/// The ledger line of a claim: (verdict word, measurement).
+pub fn claim_verdict(claim: &Claim, checks: &[CheckRecord]) -> (String, String) {
+    match &claim.verdict {
+        ClaimVerdict::NotTestable { reason } => ("not testable".into(), reason.clone()),
+        ClaimVerdict::Tested { check } => match checks.iter().find(|r| &r.check.name == check) {
+            None => ("not evaluated".into(), format!("check `{check}` missing")),
+            Some(r) => {
+                let word = match r.status {
+                    Status::Pass => "supported",
+                    Status::KnownDiscrepancy => "contradicted",
+                    Status::Fail | Status::UnexpectedPass => "verdict changed: review",
+                };
+                (
+                    word.into(),
+                    format!(
+                        "{}: ours {} {} vs {} {} ± {}",
+                        r.check.name,
+                        sig(r.check.computed, 4),
+                        r.check.unit,
+                        r.check.relation.symbol(),
+                        sig(r.check.reference, 4),
+                        sig(r.allowance, 3)
+                    ),
+                )
+            }
+        },
+    }
+}
+
+/// A figure curve the paper shows from LS-DYNA/USA, awaiting digitization.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FigureSlot {
+    pub figure: &'static str,
+    pub curve: &'static str,
+    /// File stem under `reference/digitized/`.
+    pub stem: &'static str,
+}
+
+/// Calibration sidecar of a digitized curve (see `reference/digitized/README.md`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Calibration {
+    pub figure: String,
+    pub curve: String,
+    pub x_column: String,
+    pub y_column: String,
+    pub x_unit_to_si: f64,
+    pub y_unit_to_si: f64,
+    pub image_width_px: f64,
+    pub image_height_px: f64,
+    pub x_axis_min: f64,
+    pub x_axis_max: f64,
+    pub y_axis_min: f64,
+    pub y_axis_max: f64,
+    pub plot_width_px: f64,
+    pub plot_height_px: f64,
+}
+
+/// Pixels of digitization uncertainty in each direction (click and line-width error).
+pub const DIGITIZATION_PX: f64 = 2.0;
+
+/// A loaded, calibrated digitized curve in SI units, with its one-pixel sizes.
+#[derive(Debug, Clone)]
+pub struct DigitizedCurve {
+    pub curve: Curve,
+    pub x_pixel_si: f64,
+    pub y_pixel_si: f64,
+}
+
+fn field_err(file: &Path, field: &str, value: impl ToString, expected: &str) -> InputError {
+    InputError::Field {
+        file: file.to_path_buf(),
+        field: field.into(),
+        value: value.to_string(),
+        expected: expected.into(),
+    }
+}
+
+/// Load `stem.csv` + `stem.toml`; Ok(None) when the CSV is absent.
+pub fn load_digitized(dir: &Path, stem: &str) -> Result<Option<DigitizedCurve>, InputError> {
+    let csv_path = dir.join(format!("{stem}.csv"));
+    if !csv_path.is_file() {
+        return Ok(None);
+    }
+    let toml_path = dir.join(format!("{stem}.toml"));
+    let text = std::fs::read_to_string(&toml_path).map_err(|e| InputError::Unreadable {
+        file: toml_path.clone(),
+        reason: format!("{e}: a digitized curve needs its calibration sidecar (see reference/digitized/README.md)"),
+    })?;
+    let cal: Calibration = toml::from_str(&text).map_err(|e| InputError::Malformed {
+        file: toml_path.clone(),
+        message: e.to_string().trim_end().replace('\n', " "),
+    })?;
+    for (field, v) in [
+        ("x_unit_to_si", cal.x_unit_to_si),
+        ("y_unit_to_si", cal.y_unit_to_si),
+        ("image_width_px", cal.image_width_px),
+        ("image_height_px", cal.image_height_px),
+        ("plot_width_px", cal.plot_width_px),
+        ("plot_height_px", cal.plot_height_px),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(field_err(&toml_path, field, v, "a finite number > 0"));
+        }
+    }
+    if !(cal.x_axis_max > cal.x_axis_min) {
+        return Err(field_err(&toml_path, "x_axis_max", cal.x_axis_max, "a value above x_axis_min"));
+    }
+    if !(cal.y_axis_max > cal.y_axis_min) {
+        return Err(field_err(&toml_path, "y_axis_max", cal.y_axis_max, "a value above y_axis_min"));
+    }
+    let table = ReferenceTable::load(&csv_path)?;
+    let (mut t, mut y) = (Vec::new(), Vec::new());
+    for i in 0..table.rows.len() {
+        let x = table.number(i, &cal.x_column)? * cal.x_unit_to_si;
+        if let Some(&prev) = t.last() {
+            if x <= prev {
+                return Err(InputError::Cell {
+                    file: csv_path.clone(),
+                    line: table.rows[i].0,
+                    column: cal.x_column.clone(),
+                    value: table.text(i, &cal.x_column)?.into(),
+                    expected: "a value above the previous row's (x strictly increasing, no duplicates)".into(),
+                });
+            }
+        }
+        t.push(x);
+        y.push(table.number(i, &cal.y_column)? * cal.y_unit_to_si);
+    }
+    if t.len() < 2 {
+        return Err(InputError::Malformed {
+            file: csv_path,
+            message: "a digitized curve needs at least two points".into(),
+        });
+    }
+    Ok(Some(DigitizedCurve {
+        curve: Curve::new(t, y),
+        x_pixel_si: (cal.x_axis_max - cal.x_axis_min) / cal.plot_width_px * cal.x_unit_to_si,
+        y_pixel_si: (cal.y_axis_max - cal.y_axis_min) / cal.plot_height_px * cal.y_unit_to_si,
+    }))
+}
+
+/// Validation tolerance against LS-DYNA/USA curves: the paper's "discrepancy < ±15 %" (Sec. 6).
+pub const LSDYNA_REL_TOL: f64 = 0.15;
+
+/// Run the curve checks of every slot whose digitization is present; return the report lines.
+pub fn figure_slot_checks(
+    store: &ReferenceStore,
+    slots: &[(FigureSlot, Curve)],
+    checks: &mut CheckList,
+) -> Result<String, HarnessError> {
+    let dir = store.root.join("digitized");
+    let mut md = String::from("| Figure | Curve | Status | Peak paper | Peak ours | Sprague–Geers M / P / C | Russell RM / RP / RC |\n|---|---|---|---|---|---|---|\n");
+    for (slot, ours) in slots {
+        match load_digitized(&dir, slot.stem)? {
+            None => md.push_str(&format!(
+                "| {} | {} | awaiting digitization (`reference/digitized/{}.csv`) | | | | |\n",
+                slot.figure, slot.curve, slot.stem
+            )),
+            Some(d) => {
+                let (peak_ref, t_ref) = d.curve.peak();
+                let (peak_ours, t_ours) = ours.peak();
+                let dig_y = DIGITIZATION_PX * d.y_pixel_si;
+                let dig_x = DIGITIZATION_PX * d.x_pixel_si;
+                checks.push(
+                    format!("{} {} peak value", slot.figure, slot.curve),
+                    format!("{}, digitized `reference/digitized/{}.csv` (validation)", slot.figure, slot.stem),
+                    peak_ours,
+                    peak_ref,
+                    "SI",
+                    Relation::Near,
+                    Tolerance::new(dig_y, LSDYNA_REL_TOL, format!("±15 % (paper's validity claim, Sec. 6) plus ±{DIGITIZATION_PX} px digitization")),
+                    Expected::Pass,
+                );
+                checks.push(
+                    format!("{} {} peak time", slot.figure, slot.curve),
+                    format!("{}, digitized `reference/digitized/{}.csv` (validation)", slot.figure, slot.stem),
+                    t_ours,
+                    t_ref,
+                    "s",
+                    Relation::Near,
+                    Tolerance::new(dig_x, LSDYNA_REL_TOL, format!("±15 % (paper's validity claim, Sec. 6) plus ±{DIGITIZATION_PX} px digitization")),
+                    Expected::Pass,
+                );
+                let m = metrics(&d.curve, ours);
+                md.push_str(&format!(
+                    "| {} | {} | digitized, checked | {} at {} s | {} at {} s | {} / {} / {} | {} / {} / {} |\n",
+                    slot.figure,
+                    slot.curve,
+                    sig(peak_ref, 4),
+                    sig(t_ref, 3),
+                    sig(peak_ours, 4),
+                    sig(t_ours, 3),
+                    sig(m.sg_magnitude, 3),
+                    sig(m.sg_phase, 3),
+                    sig(m.sg_comprehensive, 3),
+                    sig(m.russell_magnitude, 3),
+                    sig(m.russell_phase, 3),
+                    sig(m.russell_comprehensive, 3)
+                ));
+            }
+        }
+    }
+    Ok(md)
+}
+
+/// A figure built from panels.
+pub fn figure(file_name: &str, caption: &str, panels: &[crate::figure::Panel], columns: usize) -> Figure {
+    Figure {
+        file_name: file_name.into(),
+        caption: caption.into(),
+        svg: crate::figure::render_svg(panels, columns),
+    }
+}
+
+/// A plotted series from a history: x in ms, y by `f`.
+pub fn history_series(label: &str, h: &crate::simulate::History, f: impl Fn(&crate::simulate::Sample) -> f64) -> crate::figure::Series {
+    crate::figure::Series {
+        label: label.into(),
+        points: h.samples.iter().map(|s| (s.t_s * 1e3, f(s))).collect(),
+        markers: false,
+    }
+}
+
+/// A history component as a curve.
+pub fn history_curve(h: &crate::simulate::History, f: impl Fn(&crate::simulate::Sample) -> f64) -> Curve {
+    Curve::new(h.samples.iter().map(|s| s.t_s).collect(), h.samples.iter().map(f).collect())
+}
+
+/// Thresholds bracketing "comparable": two curves part when they differ by more than this
+/// fraction of the reference curve's peak magnitude; 5 % is the gated value, 2 % and 10 %
+/// bound the ambiguity of the word and set the tolerance.
+pub const PARTING_FRACTIONS: [f64; 3] = [0.02, 0.05, 0.10];
+
+/// Check the time at which `early` (Taylor) parts from `daa1` against a stated time.
+pub fn parting_check(
+    checks: &mut CheckList,
+    name: &str,
+    daa1: &Curve,
+    early: &Curve,
+    stated: &ProseValue,
+    stated_to_s: f64,
+    expected: Expected,
+) -> f64 {
+    let scale = daa1.y.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+    let end = *daa1.t_s.last().unwrap_or(&0.0);
+    let times: Vec<f64> = PARTING_FRACTIONS
+        .iter()
+        .map(|f| crate::curves::parting_time(daa1, early, f * scale).unwrap_or(end))
+        .collect();
+    let spread = (times[2] - times[0]).abs() / 2.0;
+    let wording = stated.tolerance(stated_to_s);
+    checks.push(
+        name,
+        format!("{} (parting at 5 % of the DAA1 peak; 2 % / 10 % give {} s / {} s)", stated.source(), sig(times[0], 3), sig(times[2], 3)),
+        times[1],
+        stated.printed.value * stated_to_s,
+        "s",
+        Relation::Near,
+        Tolerance::absolute(
+            wording.abs + spread,
+            format!("{}; plus ±{} s: half the spread of the parting time between the 2 % and 10 % criteria (\"comparable\" is not quantified)", wording.reason, sig(spread, 2)),
+        ),
+        expected,
+    );
+    times[1]
+}
