@@ -42,6 +42,12 @@ impl Curve {
         self.y[i] + (self.y[i + 1] - self.y[i]) * (t - t0) / (t1 - t0)
     }
 
+    /// The part of the curve with t0 ≤ t ≤ t1.
+    pub fn window(&self, t0: f64, t1: f64) -> Curve {
+        let (t, y) = self.t_s.iter().zip(&self.y).filter(|(t, _)| **t >= t0 && **t <= t1).map(|(t, y)| (*t, *y)).unzip();
+        Curve::new(t, y)
+    }
+
     /// (max y, its time).
     pub fn peak(&self) -> (f64, f64) {
         self.t_s

@@ -2,7 +2,9 @@
 //! tolerance of each, in one module named after its source, and returns a [`CaseOutput`] that
 //! the report, the CLI and the tests all consume.
 
+pub mod cfrp_exponential;
 pub mod rigid_plate;
+pub mod steel_step;
 pub mod support;
 pub mod table3;
 pub mod table4;
@@ -106,6 +108,16 @@ pub fn registry() -> Vec<Case> {
             name: rigid_plate::NAME,
             title: rigid_plate::TITLE,
             run: rigid_plate::run_case,
+        },
+        Case {
+            name: steel_step::NAME,
+            title: steel_step::TITLE,
+            run: steel_step::run_case,
+        },
+        Case {
+            name: cfrp_exponential::NAME,
+            title: cfrp_exponential::TITLE,
+            run: cfrp_exponential::run_case,
         },
         Case {
             name: table3::NAME,
