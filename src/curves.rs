@@ -44,7 +44,13 @@ impl Curve {
 
     /// The part of the curve with t0 ≤ t ≤ t1.
     pub fn window(&self, t0: f64, t1: f64) -> Curve {
-        let (t, y) = self.t_s.iter().zip(&self.y).filter(|(t, _)| **t >= t0 && **t <= t1).map(|(t, y)| (*t, *y)).unzip();
+        let (t, y) = self
+            .t_s
+            .iter()
+            .zip(&self.y)
+            .filter(|(t, _)| **t >= t0 && **t <= t1)
+            .map(|(t, y)| (*t, *y))
+            .unzip();
         Curve::new(t, y)
     }
 
@@ -53,7 +59,9 @@ impl Curve {
         self.t_s
             .iter()
             .zip(&self.y)
-            .fold((f64::NEG_INFINITY, 0.0), |(p, pt), (&t, &y)| if y > p { (y, t) } else { (p, pt) })
+            .fold((f64::NEG_INFINITY, 0.0), |(p, pt), (&t, &y)| {
+                if y > p { (y, t) } else { (p, pt) }
+            })
     }
 }
 
@@ -69,7 +77,9 @@ pub struct CurveMetrics {
 }
 
 fn trapezoid(t: &[f64], f: impl Fn(usize) -> f64) -> f64 {
-    (1..t.len()).map(|i| 0.5 * (f(i) + f(i - 1)) * (t[i] - t[i - 1])).sum()
+    (1..t.len())
+        .map(|i| 0.5 * (f(i) + f(i - 1)) * (t[i] - t[i - 1]))
+        .sum()
 }
 
 /// Sprague–Geers and Russell metrics of `computed` against `reference`.
@@ -104,7 +114,11 @@ pub fn metrics(reference: &Curve, computed: &Curve) -> CurveMetrics {
 
 /// First time at which |a − b| exceeds `threshold` (on a's samples), or None if never.
 pub fn parting_time(a: &Curve, b: &Curve, threshold: f64) -> Option<f64> {
-    a.t_s.iter().zip(&a.y).find(|(t, y)| (*y - b.at(**t)).abs() > threshold).map(|(t, _)| *t)
+    a.t_s
+        .iter()
+        .zip(&a.y)
+        .find(|(t, y)| (*y - b.at(**t)).abs() > threshold)
+        .map(|(t, _)| *t)
 }
 
 /// RMS of the part of y faster than a centred moving average over `window_s` [same unit as y].
@@ -125,7 +139,11 @@ pub fn high_frequency_rms(curve: &Curve, window_s: f64) -> f64 {
         sum += (curve.y[i] - mean).powi(2);
         count += 1;
     }
-    if count == 0 { 0.0 } else { (sum / count as f64).sqrt() }
+    if count == 0 {
+        0.0
+    } else {
+        (sum / count as f64).sqrt()
+    }
 }
 
 #[cfg(test)]
@@ -134,7 +152,10 @@ mod tests {
 
     fn sine(amp: f64, shift: f64) -> Curve {
         let t: Vec<f64> = (0..=2000).map(|i| i as f64 / 2000.0).collect();
-        let y = t.iter().map(|t| amp * (2.0 * std::f64::consts::PI * (t - shift)).sin()).collect();
+        let y = t
+            .iter()
+            .map(|t| amp * (2.0 * std::f64::consts::PI * (t - shift)).sin())
+            .collect();
         Curve::new(t, y)
     }
 

@@ -48,11 +48,17 @@ fn decimate(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
-    let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.5 * lo.abs().max(1.0) };
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else {
+        0.5 * lo.abs().max(1.0)
+    };
     (lo - pad, hi + pad)
 }
 
@@ -74,9 +80,15 @@ pub fn render_svg(panels: &[Panel], columns: usize) -> String {
     svg
 }
 
+/// A decimated series: label, points, markers.
+type Drawn = (String, Vec<(f64, f64)>, bool);
+
 fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend, plotters::coord::Shift>) {
-    let series: Vec<(String, Vec<(f64, f64)>, bool)> =
-        panel.series.iter().map(|s| (s.label.clone(), decimate(&s.points), s.markers)).collect();
+    let series: Vec<Drawn> = panel
+        .series
+        .iter()
+        .map(|s| (s.label.clone(), decimate(&s.points), s.markers))
+        .collect();
     let xs = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.0)));
     let ys = range(series.iter().flat_map(|s| s.1.iter().map(|p| p.1)));
     let mut chart = ChartBuilder::on(area)

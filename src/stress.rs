@@ -16,9 +16,17 @@ use std::f64::consts::PI;
 
 /// Weights (σ11 per W, σ22 per W) [Pa/m], one per mode of `odd_modes(per_direction)`, at (x, y, z).
 /// `None` if z lies outside the plate.
-pub fn ply_stress_weights(plate: &Plate, per_direction: u32, reading: &Reading, x_m: f64, y_m: f64, z_m: f64) -> Option<(Vec<f64>, Vec<f64>)> {
+pub fn ply_stress_weights(
+    plate: &Plate,
+    per_direction: u32,
+    reading: &Reading,
+    x_m: f64,
+    y_m: f64,
+    z_m: f64,
+) -> Option<(Vec<f64>, Vec<f64>)> {
     let z_if = plate.laminate.interfaces_m();
-    let ply = (0..plate.laminate.angles_deg.len()).find(|&k| z_m >= z_if[k] && z_m <= z_if[k + 1])?;
+    let ply =
+        (0..plate.laminate.angles_deg.len()).find(|&k| z_m >= z_if[k] && z_m <= z_if[k + 1])?;
     let theta = plate.laminate.angles_deg[ply].to_radians();
     let q = plate.laminate.lamina.rotated_reduced_stiffness(theta);
     let (s, c) = theta.sin_cos();
@@ -27,12 +35,25 @@ pub fn ply_stress_weights(plate: &Plate, per_direction: u32, reading: &Reading, 
     for mode in odd_modes(per_direction) {
         let alpha = mode.m as f64 * PI / plate.length_x_m;
         let beta = mode.n as f64 * PI / plate.length_y_m;
-        let k = navier_matrix(&section, plate.length_x_m, plate.length_y_m, mode.m, mode.n, reading.twist_coupling);
+        let k = navier_matrix(
+            &section,
+            plate.length_x_m,
+            plate.length_y_m,
+            mode.m,
+            mode.n,
+            reading.twist_coupling,
+        );
         let (rx, ry) = rotations_per_deflection(&k);
         let ss = (alpha * x_m).sin() * (beta * y_m).sin();
         let cc = (alpha * x_m).cos() * (beta * y_m).cos();
-        let strain = [-z_m * alpha * rx * ss, -z_m * beta * ry * ss, z_m * (beta * rx + alpha * ry) * cc];
-        let sg: Vec<f64> = (0..3).map(|i| (0..3).map(|j| q[i][j] * strain[j]).sum()).collect();
+        let strain = [
+            -z_m * alpha * rx * ss,
+            -z_m * beta * ry * ss,
+            z_m * (beta * rx + alpha * ry) * cc,
+        ];
+        let sg: Vec<f64> = (0..3)
+            .map(|i| (0..3).map(|j| q[i][j] * strain[j]).sum())
+            .collect();
         s11.push(c * c * sg[0] + s * s * sg[1] + 2.0 * c * s * sg[2]);
         s22.push(s * s * sg[0] + c * c * sg[1] - 2.0 * c * s * sg[2]);
     }

@@ -93,14 +93,29 @@ mod tests {
             decay_time_s: 1e-4,
         };
         let r = Reading::default();
-        let p = two_step(&paper::SEA_WATER, &wave, &plate, 1, AddedMassModel::Greenspon, &r, 20_000).unwrap();
+        let p = two_step(
+            &paper::SEA_WATER,
+            &wave,
+            &plate,
+            1,
+            AddedMassModel::Greenspon,
+            &r,
+            20_000,
+        )
+        .unwrap();
         let mode = crate::plate::Mode { m: 1, n: 1 };
         let ms = plate.areal_mass_kg_per_m2();
-        let omega = 2.0 * std::f64::consts::PI * plate.frequency_in_water_hz(&paper::SEA_WATER, mode, AddedMassModel::Greenspon, &r);
+        let omega = 2.0
+            * std::f64::consts::PI
+            * plate.frequency_in_water_hz(&paper::SEA_WATER, mode, AddedMassModel::Greenspon, &r);
         let expected = mode.uniform_load_coefficient() * p.impulsive_velocity_m_per_s / omega;
         assert!((p.peak_deflection_m / expected - 1.0).abs() < 1e-6);
         assert!((p.peak_deflection_time_s * omega - std::f64::consts::FRAC_PI_2).abs() < 1e-3);
         let psi = paper::SEA_WATER.fsi_parameter(1e-4, ms);
-        assert!((p.impulsive_velocity_m_per_s - 2.0 * 1e6 * 1e-4 / ms * psi.powf(-psi / (psi - 1.0))).abs() < 1e-12);
+        assert!(
+            (p.impulsive_velocity_m_per_s - 2.0 * 1e6 * 1e-4 / ms * psi.powf(-psi / (psi - 1.0)))
+                .abs()
+                < 1e-12
+        );
     }
 }

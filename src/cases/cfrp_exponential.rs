@@ -3,8 +3,10 @@
 //! no cavitation; Greenspon (Fig. 5) and improved (Fig. 6) added mass; Taylor 1D and 2D;
 //! in-plane ply stresses at the centre (Fig. 11).
 
-use super::support::{self, Claim, FigureSlot, history_curve, history_series, parting_check, prose, prose_values};
 use super::CaseOutput;
+use super::support::{
+    self, Claim, FigureSlot, history_curve, history_series, parting_check, prose, prose_values,
+};
 use crate::added_mass::AddedMassModel;
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
 use crate::curves::{high_frequency_rms, metrics};
@@ -22,7 +24,8 @@ use crate::simulate::{History, simulate, solver};
 use crate::stress::ply_stress_weights;
 
 pub const NAME: &str = "cfrp_exponential";
-pub const TITLE: &str = "Secs. 3.3, 4.1 and 6, Figs. 5, 6 and 11: CFRP plate under an exponential wave";
+pub const TITLE: &str =
+    "Secs. 3.3, 4.1 and 6, Figs. 5, 6 and 11: CFRP plate under an exponential wave";
 
 const P0_PA: f64 = 1.5e6;
 const TAU_S: f64 = 1.3e-3;
@@ -45,7 +48,12 @@ fn wave() -> IncidentWave {
 }
 
 fn run(system: &ModalSystem, probes: &[Vec<f64>]) -> History {
-    simulate(system, &solver(Scheme::Nsfd, TIME_STEP_S, DURATION_S), probes).expect("valid plate run")
+    simulate(
+        system,
+        &solver(Scheme::Nsfd, TIME_STEP_S, DURATION_S),
+        probes,
+    )
+    .expect("valid plate run")
 }
 
 pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
@@ -60,19 +68,71 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let h = plate.thickness_m();
     let mut checks = CheckList::new(NAME);
 
-    let (s11, s22) = ply_stress_weights(&plate, 12, &reading, 0.05, 0.05, -h / 2.0).expect("z inside the plate");
-    let original_sys = ModalSystem::plate(water, wave(), &plate, 12, AddedMassModel::Greenspon, &reading);
+    let (s11, s22) =
+        ply_stress_weights(&plate, 12, &reading, 0.05, 0.05, -h / 2.0).expect("z inside the plate");
+    let original_sys = ModalSystem::plate(
+        water,
+        wave(),
+        &plate,
+        12,
+        AddedMassModel::Greenspon,
+        &reading,
+    );
     let original = run(&original_sys, &[s11, s22]);
-    let improved = run(&ModalSystem::plate(water, wave(), &plate, 12, AddedMassModel::PAPER_IMPROVED, &reading), &[]);
-    let six = run(&ModalSystem::plate(water, wave(), &plate, 6, AddedMassModel::Greenspon, &reading), &[]);
+    let improved = run(
+        &ModalSystem::plate(
+            water,
+            wave(),
+            &plate,
+            12,
+            AddedMassModel::PAPER_IMPROVED,
+            &reading,
+        ),
+        &[],
+    );
+    let six = run(
+        &ModalSystem::plate(
+            water,
+            wave(),
+            &plate,
+            6,
+            AddedMassModel::Greenspon,
+            &reading,
+        ),
+        &[],
+    );
     let k11 = plate.modal_stiffness_n_per_m3(Mode { m: 1, n: 1 }, &reading);
-    let taylor1d = run(&ModalSystem::taylor_rigid(water, wave(), plate.areal_mass_kg_per_m2(), k11), &[]);
-    let taylor2d = run(&ModalSystem::taylor_plate(water, wave(), &plate, 12, &reading), &[]);
+    let taylor1d = run(
+        &ModalSystem::taylor_rigid(water, wave(), plate.areal_mass_kg_per_m2(), k11),
+        &[],
+    );
+    let taylor2d = run(
+        &ModalSystem::taylor_plate(water, wave(), &plate, 12, &reading),
+        &[],
+    );
 
     let f0 = plate.frequency_in_air_hz(Mode { m: 1, n: 1 }, &reading);
     let t0 = 1.0 / (4.0 * f0);
-    checks.push("T0 = 1/(4 f0)", t0_stated.source(), t0, t0_stated.printed.value * 1e-6, "s", Relation::Near, t0_stated.tolerance(1e-6), Expected::Pass);
-    checks.push("tau/T0", ratio_stated.source(), TAU_S / t0, ratio_stated.printed.value, "1", Relation::Near, ratio_stated.tolerance(1.0), Expected::Pass);
+    checks.push(
+        "T0 = 1/(4 f0)",
+        t0_stated.source(),
+        t0,
+        t0_stated.printed.value * 1e-6,
+        "s",
+        Relation::Near,
+        t0_stated.tolerance(1e-6),
+        Expected::Pass,
+    );
+    checks.push(
+        "tau/T0",
+        ratio_stated.source(),
+        TAU_S / t0,
+        ratio_stated.printed.value,
+        "1",
+        Relation::Near,
+        ratio_stated.tolerance(1.0),
+        Expected::Pass,
+    );
     let (w_orig, t_orig) = original.peak_deflection();
     let (w_impr, t_impr) = improved.peak_deflection();
     checks.push(
@@ -94,8 +154,12 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let pressure_parting: Vec<String> = support::PARTING_FRACTIONS
         .iter()
         .map(|f| {
-            crate::curves::parting_time(&p_orig, &history_curve(&taylor2d, |s| s.p_total_pa / P0_PA), f * 2.0)
-                .map_or("never".into(), |t| format!("{} µs", sig(t * 1e6, 3)))
+            crate::curves::parting_time(
+                &p_orig,
+                &history_curve(&taylor2d, |s| s.p_total_pa / P0_PA),
+                f * 2.0,
+            )
+            .map_or("never".into(), |t| format!("{} µs", sig(t * 1e6, 3)))
         })
         .collect();
     parting_check(
@@ -109,7 +173,11 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             cause: "our Taylor 2D deflection stays within 5 % of DAA1's peak until about 65 µs, while its centre pressure departs within 3 µs (5 % of 2P0): the stated 15 µs matches neither measure; the paper's criterion is not stated".into(),
         },
     );
-    let min_p = original.samples.iter().map(|s| s.p_total_pa).fold(f64::INFINITY, f64::min);
+    let min_p = original
+        .samples
+        .iter()
+        .map(|s| s.p_total_pa)
+        .fold(f64::INFINITY, f64::min);
     let negative = "negative total pressure without cavitation";
     checks.push(
         negative,
@@ -121,12 +189,16 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         Tolerance::absolute(0.0, "one-sided: the minimum of P_tot/P0 must be below 0"),
         Expected::Pass,
     );
-    let hf_orig = high_frequency_rms(&p_orig.window(OSCILLATION_START_S, DURATION_S), SMOOTHING_WINDOW_S);
+    let hf_orig = high_frequency_rms(
+        &p_orig.window(OSCILLATION_START_S, DURATION_S),
+        SMOOTHING_WINDOW_S,
+    );
     let hf_impr = high_frequency_rms(
         &history_curve(&improved, |s| s.p_total_pa / P0_PA).window(OSCILLATION_START_S, DURATION_S),
         SMOOTHING_WINDOW_S,
     );
-    let oscillations = "improved added mass removes the pressure oscillations (high-frequency RMS ratio)";
+    let oscillations =
+        "improved added mass removes the pressure oscillations (high-frequency RMS ratio)";
     checks.push(
         oscillations,
         "Sec. 4.1: \"the small oscillations in the normalized total pressure-time plot disappear\"; RMS of P_tot/P0 about its 30 µs moving average for t ≥ 0.1 ms, improved / original",
@@ -161,7 +233,10 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         Expected::Pass,
     );
     let below = "Taylor solutions lie below DAA1 (peak deflection)";
-    let taylor_peak = taylor1d.peak_deflection().0.max(taylor2d.peak_deflection().0);
+    let taylor_peak = taylor1d
+        .peak_deflection()
+        .0
+        .max(taylor2d.peak_deflection().0);
     checks.push(
         below,
         "Sec. 3.3: \"All of the solutions given by Taylor's theory in Fig. 5 are underestimated compared to DAA-based solutions\"; larger of the Taylor 1D / 2D peaks",
@@ -180,7 +255,9 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             x_label: "t [ms]".into(),
             y_label: "w [mm]".into(),
             series: vec![
-                history_series("DAA1 (NSFD), Greenspon, 144 modes", &original, |s| s.w_m * 1e3),
+                history_series("DAA1 (NSFD), Greenspon, 144 modes", &original, |s| {
+                    s.w_m * 1e3
+                }),
                 history_series("Taylor 1D rigid", &taylor1d, |s| s.w_m * 1e3),
                 history_series("Taylor 2D", &taylor2d, |s| s.w_m * 1e3),
             ],
@@ -190,7 +267,9 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             x_label: "t [ms]".into(),
             y_label: "P_tot/P0 [-]".into(),
             series: vec![
-                history_series("DAA1 (NSFD), Greenspon, 144 modes", &original, |s| s.p_total_pa / P0_PA),
+                history_series("DAA1 (NSFD), Greenspon, 144 modes", &original, |s| {
+                    s.p_total_pa / P0_PA
+                }),
                 history_series("Taylor 1D rigid", &taylor1d, |s| s.p_total_pa / P0_PA),
                 history_series("Taylor 2D", &taylor2d, |s| s.p_total_pa / P0_PA),
             ],
@@ -211,14 +290,23 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             x_label: "t [ms]".into(),
             y_label: "P_tot/P0 [-]".into(),
             series: vec![
-                history_series("original added mass, Eq. (26)", &original, |s| s.p_total_pa / P0_PA),
-                history_series("improved added mass, Eq. (28)", &improved, |s| s.p_total_pa / P0_PA),
+                history_series("original added mass, Eq. (26)", &original, |s| {
+                    s.p_total_pa / P0_PA
+                }),
+                history_series("improved added mass, Eq. (28)", &improved, |s| {
+                    s.p_total_pa / P0_PA
+                }),
             ],
         },
     ];
     let stress_series = |k: usize, label: &str| Series {
         label: label.into(),
-        points: original.samples.iter().zip(&original.extra[k]).map(|(s, v)| (s.t_s * 1e3, v / 1e6)).collect(),
+        points: original
+            .samples
+            .iter()
+            .zip(&original.extra[k])
+            .map(|(s, v)| (s.t_s * 1e3, v / 1e6))
+            .collect(),
         markers: false,
     };
     let fig11 = [
@@ -236,16 +324,74 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         },
     ];
     let slots = vec![
-        (FigureSlot { figure: "Fig. 5(a)", curve: "LS-DYNA/USA (DAA1) without cavitation", stem: "fig5a_lsdyna_no_cavitation" }, history_curve(&original, |s| s.w_m)),
-        (FigureSlot { figure: "Fig. 5(a)", curve: "LS-DYNA/USA (DAA1) with cavitation", stem: "fig5a_lsdyna_cavitation" }, history_curve(&original, |s| s.w_m)),
-        (FigureSlot { figure: "Fig. 5(b)", curve: "LS-DYNA/USA (DAA1) without cavitation", stem: "fig5b_lsdyna_no_cavitation" }, p_orig.clone()),
-        (FigureSlot { figure: "Fig. 6(a)", curve: "LS-DYNA/USA (DAA1)", stem: "fig6a_lsdyna" }, history_curve(&improved, |s| s.w_m)),
-        (FigureSlot { figure: "Fig. 6(b)", curve: "LS-DYNA/USA (DAA1)", stem: "fig6b_lsdyna" }, history_curve(&improved, |s| s.p_total_pa / P0_PA)),
-        (FigureSlot { figure: "Fig. 11(b)", curve: "LS-DYNA/USA (DAA1) σ11", stem: "fig11b_lsdyna" }, crate::curves::Curve::new(original.samples.iter().map(|s| s.t_s).collect(), original.extra[0].clone())),
-        (FigureSlot { figure: "Fig. 11(c)", curve: "LS-DYNA/USA (DAA1) σ22", stem: "fig11c_lsdyna" }, crate::curves::Curve::new(original.samples.iter().map(|s| s.t_s).collect(), original.extra[1].clone())),
+        (
+            FigureSlot {
+                figure: "Fig. 5(a)",
+                curve: "LS-DYNA/USA (DAA1) without cavitation",
+                stem: "fig5a_lsdyna_no_cavitation",
+            },
+            history_curve(&original, |s| s.w_m),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 5(a)",
+                curve: "LS-DYNA/USA (DAA1) with cavitation",
+                stem: "fig5a_lsdyna_cavitation",
+            },
+            history_curve(&original, |s| s.w_m),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 5(b)",
+                curve: "LS-DYNA/USA (DAA1) without cavitation",
+                stem: "fig5b_lsdyna_no_cavitation",
+            },
+            p_orig.clone(),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 6(a)",
+                curve: "LS-DYNA/USA (DAA1)",
+                stem: "fig6a_lsdyna",
+            },
+            history_curve(&improved, |s| s.w_m),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 6(b)",
+                curve: "LS-DYNA/USA (DAA1)",
+                stem: "fig6b_lsdyna",
+            },
+            history_curve(&improved, |s| s.p_total_pa / P0_PA),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 11(b)",
+                curve: "LS-DYNA/USA (DAA1) σ11",
+                stem: "fig11b_lsdyna",
+            },
+            crate::curves::Curve::new(
+                original.samples.iter().map(|s| s.t_s).collect(),
+                original.extra[0].clone(),
+            ),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 11(c)",
+                curve: "LS-DYNA/USA (DAA1) σ22",
+                stem: "fig11c_lsdyna",
+            },
+            crate::curves::Curve::new(
+                original.samples.iter().map(|s| s.t_s).collect(),
+                original.extra[1].clone(),
+            ),
+        ),
     ];
     let slot_table = support::figure_slot_checks(store, &slots, &mut checks)?;
-    let m = metrics(&history_curve(&original, |s| s.w_m), &history_curve(&improved, |s| s.w_m));
+    let m = metrics(
+        &history_curve(&original, |s| s.w_m),
+        &history_curve(&improved, |s| s.w_m),
+    );
     let summary = format!(
         "Peak central deflection: Greenspon {} mm at {} ms, improved {} mm at {} ms ({} change; Sprague–Geers M = {}, P = {}, C = {} between the two histories). \
          (M, N) = (6, 6): {} mm. Minimum P_tot/P0 = {} (no cavitation). High-frequency RMS of P_tot/P0: Greenspon {}, improved {}. \
@@ -268,16 +414,56 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         sig(original_sys.paper_step_rule_s() * 1e6, 3)
     );
     let claims = vec![
-        Claim::tested("Sec. 3.3", "the peak deflection of the proposed analytical DAA-based approach is found to be about 0.32 ms", "time of peak central deflection (Greenspon)"),
-        Claim::tested("Sec. 3.3", "Taylor's solution is only accurate up to 15 μs as can be seen in Fig. 5(b)", "Taylor 2D deflection parts from DAA1"),
-        Claim::tested("Sec. 3.3", "The results are more or less the same as those that use (M, N) = (6, 6)", same),
-        Claim::tested("Sec. 3.3", "All of the solutions given by Taylor's theory in Fig. 5 are underestimated compared to DAA-based solutions", below),
-        Claim::tested("Sec. 4.1", "the small oscillations in the normalized total pressure-time plot disappear", oscillations),
-        Claim::tested("Sec. 4.1", "the improvement causes only slight changes to the central deflection results", slight),
-        Claim::tested("Sec. 5.2.2", "this model allows negative pressures, recall Fig. 5(b)", negative),
-        Claim::untestable("Sec. 3.3", "the effect of cavitation is not significant in this case study since the two numerical results with/without cavitation are nearly identical", "needs the LS-DYNA/USA curves of Fig. 5 (awaiting digitization)"),
-        Claim::untestable("Sec. 3.3", "the period is slightly shorter for the analytical (DAA1) result than that of LS-DYNA/USA (DAA1)", "needs the LS-DYNA/USA curve of Fig. 5(a)"),
-        Claim::untestable("Sec. 4.1", "the period of oscillation becomes more comparable to LS-DYNA/USA (DAA1)", "needs the LS-DYNA/USA curve of Fig. 6(a)"),
+        Claim::tested(
+            "Sec. 3.3",
+            "the peak deflection of the proposed analytical DAA-based approach is found to be about 0.32 ms",
+            "time of peak central deflection (Greenspon)",
+        ),
+        Claim::tested(
+            "Sec. 3.3",
+            "Taylor's solution is only accurate up to 15 μs as can be seen in Fig. 5(b)",
+            "Taylor 2D deflection parts from DAA1",
+        ),
+        Claim::tested(
+            "Sec. 3.3",
+            "The results are more or less the same as those that use (M, N) = (6, 6)",
+            same,
+        ),
+        Claim::tested(
+            "Sec. 3.3",
+            "All of the solutions given by Taylor's theory in Fig. 5 are underestimated compared to DAA-based solutions",
+            below,
+        ),
+        Claim::tested(
+            "Sec. 4.1",
+            "the small oscillations in the normalized total pressure-time plot disappear",
+            oscillations,
+        ),
+        Claim::tested(
+            "Sec. 4.1",
+            "the improvement causes only slight changes to the central deflection results",
+            slight,
+        ),
+        Claim::tested(
+            "Sec. 5.2.2",
+            "this model allows negative pressures, recall Fig. 5(b)",
+            negative,
+        ),
+        Claim::untestable(
+            "Sec. 3.3",
+            "the effect of cavitation is not significant in this case study since the two numerical results with/without cavitation are nearly identical",
+            "needs the LS-DYNA/USA curves of Fig. 5 (awaiting digitization)",
+        ),
+        Claim::untestable(
+            "Sec. 3.3",
+            "the period is slightly shorter for the analytical (DAA1) result than that of LS-DYNA/USA (DAA1)",
+            "needs the LS-DYNA/USA curve of Fig. 5(a)",
+        ),
+        Claim::untestable(
+            "Sec. 4.1",
+            "the period of oscillation becomes more comparable to LS-DYNA/USA (DAA1)",
+            "needs the LS-DYNA/USA curve of Fig. 6(a)",
+        ),
     ];
     Ok(CaseOutput {
         name: NAME.into(),

@@ -3,8 +3,11 @@
 //! the report, the CLI and the tests all consume.
 
 pub mod cfrp_exponential;
+pub mod impulse_sweep;
+pub mod psi_sweep;
 pub mod rigid_plate;
 pub mod steel_step;
+pub mod step_sweep;
 pub mod support;
 pub mod table3;
 pub mod table4;
@@ -128,6 +131,21 @@ pub fn registry() -> Vec<Case> {
             name: table4::NAME,
             title: table4::TITLE,
             run: table4::run,
+        },
+        Case {
+            name: step_sweep::NAME,
+            title: step_sweep::TITLE,
+            run: step_sweep::run_case,
+        },
+        Case {
+            name: impulse_sweep::NAME,
+            title: impulse_sweep::TITLE,
+            run: impulse_sweep::run_case,
+        },
+        Case {
+            name: psi_sweep::NAME,
+            title: psi_sweep::TITLE,
+            run: psi_sweep::run_case,
         },
     ]
 }

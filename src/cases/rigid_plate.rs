@@ -6,7 +6,9 @@
 //! K = 4.5 MN/m", while Eq. (3) defines K as an areal stiffness. Three readings are evaluated
 //! against the one stated fact that depends on K: the cavitation cut-off "at about 1.4 ms".
 
-use super::support::{self, Claim, FigureSlot, history_curve, history_series, parting_check, prose, prose_values};
+use super::support::{
+    self, Claim, FigureSlot, history_curve, history_series, parting_check, prose, prose_values,
+};
 use super::{CaseOutput, Interpretation, ReadingScore};
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
 use crate::daa1::ModalSystem;
@@ -43,9 +45,18 @@ pub fn wave() -> IncidentWave {
 pub fn spring_readings() -> [(&'static str, f64); 3] {
     let area = SIDE_M * SIDE_M;
     [
-        ("four springs of 4.5 MN/m each: K = 4 x 4.5 MN/m / (0.167 m)^2", 4.0 * SPRING_N_PER_M / area),
-        ("4.5 MN/m is the total of the four: K = 4.5 MN/m / (0.167 m)^2", SPRING_N_PER_M / area),
-        ("K = 4.5e6 N/m^3 taken as the areal stiffness of Eq. (3)", SPRING_N_PER_M),
+        (
+            "four springs of 4.5 MN/m each: K = 4 x 4.5 MN/m / (0.167 m)^2",
+            4.0 * SPRING_N_PER_M / area,
+        ),
+        (
+            "4.5 MN/m is the total of the four: K = 4.5 MN/m / (0.167 m)^2",
+            SPRING_N_PER_M / area,
+        ),
+        (
+            "K = 4.5e6 N/m^3 taken as the areal stiffness of Eq. (3)",
+            SPRING_N_PER_M,
+        ),
     ]
 }
 
@@ -98,7 +109,10 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         interpretation.readings[interpretation.supported()].rms_rel_error,
         "1",
         Relation::AtMost,
-        Tolerance::absolute(0.0, "the gated reading must have the smallest error of all readings"),
+        Tolerance::absolute(
+            0.0,
+            "the gated reading must have the smallest error of all readings",
+        ),
         Expected::Pass,
     );
 
@@ -137,7 +151,15 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let taylor_p = history_curve(&taylor, |s| s.p_total_pa / p0);
     let daa1_v = history_curve(&nsfd_cav, |s| s.v_m_per_s);
     let taylor_v = history_curve(&taylor, |s| s.v_m_per_s);
-    parting_check(&mut checks, "Taylor velocity parts from DAA1", &daa1_v, &taylor_v, &taylor_time, 1e-6, Expected::Pass);
+    parting_check(
+        &mut checks,
+        "Taylor velocity parts from DAA1",
+        &daa1_v,
+        &taylor_v,
+        &taylor_time,
+        1e-6,
+        Expected::Pass,
+    );
     // Pressure and acceleration part at times too sensitive to the threshold to gate on.
     let daa1_a = history_curve(&nsfd_cav, |s| s.a_m_per_s2);
     let taylor_a = history_curve(&taylor, |s| s.a_m_per_s2);
@@ -145,9 +167,15 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         let scale = a.y.iter().fold(0.0f64, |m, y| m.max(y.abs()));
         let times: Vec<String> = support::PARTING_FRACTIONS
             .iter()
-            .map(|f| crate::curves::parting_time(a, b, f * scale).map_or("never (4 ms)".into(), |t| format!("{} µs", sig(t * 1e6, 3))))
+            .map(|f| {
+                crate::curves::parting_time(a, b, f * scale)
+                    .map_or("never (4 ms)".into(), |t| format!("{} µs", sig(t * 1e6, 3)))
+            })
             .collect();
-        format!("{name} parts from DAA1 at {} (2 %, 5 %, 10 % of the DAA1 peak)", times.join(", "))
+        format!(
+            "{name} parts from DAA1 at {} (2 %, 5 %, 10 % of the DAA1 peak)",
+            times.join(", ")
+        )
     };
     let parting_notes = [
         parting_note("Taylor total pressure", &daa1_p, &taylor_p),
@@ -184,7 +212,7 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let panels = [
         ("(a) displacement", "w [mm]", 1e3, 0usize),
         ("(b) velocity", "v [m/s]", 1.0, 1),
-        ("(c) acceleration", "a [m/s²]", 1.0, 2),
+        ("(c) acceleration", "a [km/s²]", 1e-3, 2),
         ("(d) normalized total pressure", "P_tot/P0 [-]", 1.0 / p0, 3),
     ];
     let pick = |s: &crate::simulate::Sample, k: usize| match k {
@@ -208,8 +236,12 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             x_label: "t [ms]".into(),
             y_label: unit.into(),
             series: vec![
-                history_series("DAA1 (NSFD) without cavitation", &nsfd, |s| pick(s, k) * scale),
-                history_series("DAA1 (NSFD) with cavitation", &nsfd_cav, |s| pick(s, k) * scale),
+                history_series("DAA1 (NSFD) without cavitation", &nsfd, |s| {
+                    pick(s, k) * scale
+                }),
+                history_series("DAA1 (NSFD) with cavitation", &nsfd_cav, |s| {
+                    pick(s, k) * scale
+                }),
                 history_series("Taylor (1941)", &taylor, |s| pick(s, k) * scale),
             ],
         });
@@ -251,12 +283,36 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         sig(t_cut * 1e3, 4)
     );
     let claims = vec![
-        Claim::tested("Sec. 3.1", "The change in the behavior of the plate caused by cavitation can be clearly observed when the pressure has been cut-off at about 1.4 ms", "DAA1 cavitation cut-off time"),
-        Claim::tested("Sec. 3.1", "the velocity, acceleration and total pressure profiles are comparable to the DAA-based solutions until about 32 μs", "Taylor velocity parts from DAA1"),
-        Claim::tested("Sec. 3.1", "which is approximately the same as the first appearance of cavitation on the fluid-structure interface", "Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)"),
-        Claim::tested("Sec. 1 / 2.1", "The use of NSFD scheme ensures the exactness of the solutions", exactness),
-        Claim::untestable("Sec. 3.1", "the current analytical solutions are almost exactly the same as the numerical results using LS-DYNA/USA (DAA1) with or without cavitation", "needs the LS-DYNA/USA curves of Fig. 3 (awaiting digitization)"),
-        Claim::untestable("Sec. 3.1", "the authors tested the analytical formulations using other types of loading (e.g., sinusoidal load), and also with different acoustic impedance (e.g., in air) ... excellent agreement", "no data given"),
+        Claim::tested(
+            "Sec. 3.1",
+            "The change in the behavior of the plate caused by cavitation can be clearly observed when the pressure has been cut-off at about 1.4 ms",
+            "DAA1 cavitation cut-off time",
+        ),
+        Claim::tested(
+            "Sec. 3.1",
+            "the velocity, acceleration and total pressure profiles are comparable to the DAA-based solutions until about 32 μs",
+            "Taylor velocity parts from DAA1",
+        ),
+        Claim::tested(
+            "Sec. 3.1",
+            "which is approximately the same as the first appearance of cavitation on the fluid-structure interface",
+            "Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)",
+        ),
+        Claim::tested(
+            "Sec. 1 / 2.1",
+            "The use of NSFD scheme ensures the exactness of the solutions",
+            exactness,
+        ),
+        Claim::untestable(
+            "Sec. 3.1",
+            "the current analytical solutions are almost exactly the same as the numerical results using LS-DYNA/USA (DAA1) with or without cavitation",
+            "needs the LS-DYNA/USA curves of Fig. 3 (awaiting digitization)",
+        ),
+        Claim::untestable(
+            "Sec. 3.1",
+            "the authors tested the analytical formulations using other types of loading (e.g., sinusoidal load), and also with different acoustic impedance (e.g., in air) ... excellent agreement",
+            "no data given",
+        ),
     ];
     Ok(CaseOutput {
         name: NAME.into(),

@@ -3,8 +3,10 @@
 //! 1D rigid (spring K = ms·ω11²) and Taylor 2D (every mode, no added mass); and the sensitivity
 //! to the number of modes M = N = 3, 6, 12, 30.
 
-use super::support::{self, Claim, FigureSlot, history_curve, history_series, parting_check, prose, prose_values};
 use super::CaseOutput;
+use super::support::{
+    self, Claim, FigureSlot, history_curve, history_series, parting_check, prose, prose_values,
+};
 use crate::added_mass::AddedMassModel;
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
 use crate::curves::metrics;
@@ -29,7 +31,9 @@ const DURATION_S: f64 = 1e-3;
 const MODE_COUNTS: [u32; 4] = [3, 6, 12, 30];
 
 fn wave() -> IncidentWave {
-    IncidentWave::Step { peak_pressure_pa: P0_PA }
+    IncidentWave::Step {
+        peak_pressure_pa: P0_PA,
+    }
 }
 
 fn run(system: &ModalSystem, scheme: Scheme) -> History {
@@ -45,12 +49,25 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let water = paper::SEA_WATER;
     let mut checks = CheckList::new(NAME);
 
-    let daa1_sys = ModalSystem::plate(water, wave(), &plate, 6, AddedMassModel::Greenspon, &reading);
+    let daa1_sys = ModalSystem::plate(
+        water,
+        wave(),
+        &plate,
+        6,
+        AddedMassModel::Greenspon,
+        &reading,
+    );
     let daa1 = run(&daa1_sys, Scheme::Nsfd);
     let exact = run(&daa1_sys, Scheme::Exact);
     let k11 = plate.modal_stiffness_n_per_m3(Mode { m: 1, n: 1 }, &reading);
-    let taylor1d = run(&ModalSystem::taylor_rigid(water, wave(), plate.areal_mass_kg_per_m2(), k11), Scheme::Exact);
-    let taylor2d = run(&ModalSystem::taylor_plate(water, wave(), &plate, 6, &reading), Scheme::Exact);
+    let taylor1d = run(
+        &ModalSystem::taylor_rigid(water, wave(), plate.areal_mass_kg_per_m2(), k11),
+        Scheme::Exact,
+    );
+    let taylor2d = run(
+        &ModalSystem::taylor_plate(water, wave(), &plate, 6, &reading),
+        Scheme::Exact,
+    );
 
     let (w_nsfd, t_nsfd) = daa1.peak_deflection();
     let (w_exact, t_exact) = exact.peak_deflection();
@@ -61,27 +78,67 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         w_exact,
         "m",
         Relation::Near,
-        Tolerance::relative(0.01, "engineering accuracy of a pre-design tool; NSFD is first order (error ∝ Δt)"),
+        Tolerance::relative(
+            0.01,
+            "engineering accuracy of a pre-design tool; NSFD is first order (error ∝ Δt)",
+        ),
         Expected::Pass,
     );
     let daa1_w = history_curve(&daa1, |s| s.w_m);
-    parting_check(&mut checks, "Taylor 1D deflection parts from DAA1", &daa1_w, &history_curve(&taylor1d, |s| s.w_m), &t1d, 1e-3, Expected::Pass);
-    parting_check(&mut checks, "Taylor 2D deflection parts from DAA1", &daa1_w, &history_curve(&taylor2d, |s| s.w_m), &t2d, 1e-3, Expected::Pass);
+    parting_check(
+        &mut checks,
+        "Taylor 1D deflection parts from DAA1",
+        &daa1_w,
+        &history_curve(&taylor1d, |s| s.w_m),
+        &t1d,
+        1e-3,
+        Expected::Pass,
+    );
+    parting_check(
+        &mut checks,
+        "Taylor 2D deflection parts from DAA1",
+        &daa1_w,
+        &history_curve(&taylor2d, |s| s.w_m),
+        &t2d,
+        1e-3,
+        Expected::Pass,
+    );
 
     // Sensitivity to the number of modes (Fig. 7).
     let runs: Vec<(u32, History)> = MODE_COUNTS
         .iter()
-        .map(|&m| (m, run(&ModalSystem::plate(water, wave(), &plate, m, AddedMassModel::Greenspon, &reading), Scheme::Nsfd)))
+        .map(|&m| {
+            (
+                m,
+                run(
+                    &ModalSystem::plate(
+                        water,
+                        wave(),
+                        &plate,
+                        m,
+                        AddedMassModel::Greenspon,
+                        &reading,
+                    ),
+                    Scheme::Nsfd,
+                ),
+            )
+        })
         .collect();
     let finest = &runs[runs.len() - 1].1;
     let (w_fine, _) = finest.peak_deflection();
-    let mut md = String::from("| M = N | modes | peak w [mm] | change vs M = 30 | Ps(0)/P0 at centre | Sprague–Geers C of w(t) vs M = 30 |\n|---|---|---|---|---|---|\n");
+    let mut md = String::from(
+        "| M = N | modes | peak w [mm] | change vs M = 30 | Ps(0)/P0 at centre | Sprague–Geers C of w(t) vs M = 30 |\n|---|---|---|---|---|---|\n",
+    );
     let mut worst_change = 0.0f64;
     let mut worst_c = 0.0f64;
     for (m, h) in &runs {
         let (w, _) = h.peak_deflection();
         let change = (w - w_fine) / w_fine;
-        let c = metrics(&history_curve(finest, |s| s.w_m), &history_curve(h, |s| s.w_m)).sg_comprehensive;
+        let c = metrics(
+            &history_curve(finest, |s| s.w_m),
+            &history_curve(h, |s| s.w_m),
+        )
+        .sg_comprehensive;
         if *m < 30 {
             worst_change = worst_change.max(change.abs());
             worst_c = worst_c.max(c);
@@ -134,18 +191,23 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let pick = |s: &crate::simulate::Sample, k: usize| match k {
         0 => s.w_m * 1e3,
         1 => s.v_m_per_s,
-        2 => s.a_m_per_s2,
+        2 => s.a_m_per_s2 * 1e-3,
         _ => s.p_total_pa / P0_PA,
     };
     let titles = [
         ("Fig. 4(a) central deflection", "w [mm]"),
         ("Fig. 4(b) velocity", "v [m/s]"),
-        ("Fig. 4(c) acceleration", "a [m/s²]"),
+        ("Fig. 4(c) acceleration", "a [km/s²]"),
         ("Fig. 4(d) normalized total pressure", "P_tot/P0 [-]"),
     ];
     let mut panels = Vec::new();
     let mut slots = Vec::new();
-    let stems = ["fig4a_lsdyna", "fig4b_lsdyna", "fig4c_lsdyna", "fig4d_lsdyna"];
+    let stems = [
+        "fig4a_lsdyna",
+        "fig4b_lsdyna",
+        "fig4c_lsdyna",
+        "fig4d_lsdyna",
+    ];
     let figs = ["Fig. 4(a)", "Fig. 4(b)", "Fig. 4(c)", "Fig. 4(d)"];
     for (k, (title, unit)) in titles.iter().enumerate() {
         panels.push(Panel {
@@ -178,13 +240,21 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             title: "Fig. 7(a) central deflection vs number of modes".into(),
             x_label: "t [ms]".into(),
             y_label: "w [mm]".into(),
-            series: runs.iter().map(|(m, h)| history_series(&format!("M = N = {m}"), h, |s| s.w_m * 1e3)).collect(),
+            series: runs
+                .iter()
+                .map(|(m, h)| history_series(&format!("M = N = {m}"), h, |s| s.w_m * 1e3))
+                .collect(),
         },
         Panel {
             title: "Fig. 7(b) normalized scattered pressure".into(),
             x_label: "t [ms]".into(),
             y_label: "P_s/P0 [-]".into(),
-            series: runs.iter().map(|(m, h)| history_series(&format!("M = N = {m}"), h, |s| s.p_scattered_pa / P0_PA)).collect(),
+            series: runs
+                .iter()
+                .map(|(m, h)| {
+                    history_series(&format!("M = N = {m}"), h, |s| s.p_scattered_pa / P0_PA)
+                })
+                .collect(),
         },
     ];
     let slot_table = support::figure_slot_checks(store, &slots, &mut checks)?;
@@ -199,12 +269,36 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         sig(k11, 5)
     );
     let claims = vec![
-        Claim::tested("Sec. 3.2", "results of Taylor's theory are comparable only up to a certain time step (0.04 ms for 1D theory ...)", "Taylor 1D deflection parts from DAA1"),
-        Claim::tested("Sec. 3.2", "(... and 0.1 ms for 2D) ... Obviously, 2D theory improves the result in the early-time (up to 0.1 ms)", "Taylor 2D deflection parts from DAA1"),
-        Claim::tested("Sec. 4.3", "the central deflections are almost identical", identical),
-        Claim::tested("Sec. 4.3", "The Fourier series decomposition of Ps shown in Eq. (20) could satisfy such a condition only after taking into account several modes, for instance, M = N = 30", ps),
-        Claim::tested("Sec. 4.3", "the overall behavior in the longer time converges regardless of the number of modes (M, N ≥ 3)", converges),
-        Claim::untestable("Sec. 3.2", "The peak deflection from LS-DYNA/USA (DAA1) evaluated at the center of the steel plate shows 4% discrepancy with respect to the analytical (DAA1) peak value", "needs the LS-DYNA/USA curve of Fig. 4(a) (awaiting digitization); our analytical peak is in the Results section"),
+        Claim::tested(
+            "Sec. 3.2",
+            "results of Taylor's theory are comparable only up to a certain time step (0.04 ms for 1D theory ...)",
+            "Taylor 1D deflection parts from DAA1",
+        ),
+        Claim::tested(
+            "Sec. 3.2",
+            "(... and 0.1 ms for 2D) ... Obviously, 2D theory improves the result in the early-time (up to 0.1 ms)",
+            "Taylor 2D deflection parts from DAA1",
+        ),
+        Claim::tested(
+            "Sec. 4.3",
+            "the central deflections are almost identical",
+            identical,
+        ),
+        Claim::tested(
+            "Sec. 4.3",
+            "The Fourier series decomposition of Ps shown in Eq. (20) could satisfy such a condition only after taking into account several modes, for instance, M = N = 30",
+            ps,
+        ),
+        Claim::tested(
+            "Sec. 4.3",
+            "the overall behavior in the longer time converges regardless of the number of modes (M, N ≥ 3)",
+            converges,
+        ),
+        Claim::untestable(
+            "Sec. 3.2",
+            "The peak deflection from LS-DYNA/USA (DAA1) evaluated at the center of the steel plate shows 4% discrepancy with respect to the analytical (DAA1) peak value",
+            "needs the LS-DYNA/USA curve of Fig. 4(a) (awaiting digitization); our analytical peak is in the Results section",
+        ),
     ];
     Ok(CaseOutput {
         name: NAME.into(),

@@ -29,13 +29,28 @@ impl ProseValue {
     pub fn tolerance(&self, to_si: f64) -> Tolerance {
         let unit = 2.0 * self.printed.half_unit;
         match self.wording.as_str() {
-            "exact" => Tolerance::absolute(self.printed.half_unit * to_si, format!("stated as {} {}: ±½ unit of the last digit", self.printed.value, self.unit)),
-            w => Tolerance::absolute(unit * to_si, format!("stated \"{w}\" {} {}: ±1 unit of the last digit", self.printed.value, self.unit)),
+            "exact" => Tolerance::absolute(
+                self.printed.half_unit * to_si,
+                format!(
+                    "stated as {} {}: ±½ unit of the last digit",
+                    self.printed.value, self.unit
+                ),
+            ),
+            w => Tolerance::absolute(
+                unit * to_si,
+                format!(
+                    "stated \"{w}\" {} {}: ±1 unit of the last digit",
+                    self.printed.value, self.unit
+                ),
+            ),
         }
     }
 
     pub fn source(&self) -> String {
-        format!("{}, prose: \"{}\" (reference/paper/prose_values.csv id {})", self.section, self.quote, self.id)
+        format!(
+            "{}, prose: \"{}\" (reference/paper/prose_values.csv id {})",
+            self.section, self.quote, self.id
+        )
     }
 }
 
@@ -70,8 +85,12 @@ pub fn prose(values: &[ProseValue], id: &str) -> Result<ProseValue, HarnessError
 #[derive(Debug, Clone, PartialEq)]
 pub enum ClaimVerdict {
     /// Tested by the named check of this case.
-    Tested { check: String },
-    NotTestable { reason: String },
+    Tested {
+        check: String,
+    },
+    NotTestable {
+        reason: String,
+    },
 }
 
 /// One claim of the paper's prose.
@@ -87,14 +106,18 @@ impl Claim {
         Claim {
             section: section.into(),
             quote: quote.into(),
-            verdict: ClaimVerdict::Tested { check: check.into() },
+            verdict: ClaimVerdict::Tested {
+                check: check.into(),
+            },
         }
     }
     pub fn untestable(section: &str, quote: &str, reason: &str) -> Claim {
         Claim {
             section: section.into(),
             quote: quote.into(),
-            verdict: ClaimVerdict::NotTestable { reason: reason.into() },
+            verdict: ClaimVerdict::NotTestable {
+                reason: reason.into(),
+            },
         }
     }
 }
@@ -204,26 +227,37 @@ pub fn load_digitized(dir: &Path, stem: &str) -> Result<Option<DigitizedCurve>, 
             return Err(field_err(&toml_path, field, v, "a finite number > 0"));
         }
     }
-    if !(cal.x_axis_max > cal.x_axis_min) {
-        return Err(field_err(&toml_path, "x_axis_max", cal.x_axis_max, "a value above x_axis_min"));
+    if cal.x_axis_max.partial_cmp(&cal.x_axis_min) != Some(std::cmp::Ordering::Greater) {
+        return Err(field_err(
+            &toml_path,
+            "x_axis_max",
+            cal.x_axis_max,
+            "a value above x_axis_min",
+        ));
     }
-    if !(cal.y_axis_max > cal.y_axis_min) {
-        return Err(field_err(&toml_path, "y_axis_max", cal.y_axis_max, "a value above y_axis_min"));
+    if cal.y_axis_max.partial_cmp(&cal.y_axis_min) != Some(std::cmp::Ordering::Greater) {
+        return Err(field_err(
+            &toml_path,
+            "y_axis_max",
+            cal.y_axis_max,
+            "a value above y_axis_min",
+        ));
     }
     let table = ReferenceTable::load(&csv_path)?;
     let (mut t, mut y) = (Vec::new(), Vec::new());
     for i in 0..table.rows.len() {
         let x = table.number(i, &cal.x_column)? * cal.x_unit_to_si;
-        if let Some(&prev) = t.last() {
-            if x <= prev {
-                return Err(InputError::Cell {
-                    file: csv_path.clone(),
-                    line: table.rows[i].0,
-                    column: cal.x_column.clone(),
-                    value: table.text(i, &cal.x_column)?.into(),
-                    expected: "a value above the previous row's (x strictly increasing, no duplicates)".into(),
-                });
-            }
+        if let Some(&prev) = t.last()
+            && x <= prev
+        {
+            return Err(InputError::Cell {
+                file: csv_path.clone(),
+                line: table.rows[i].0,
+                column: cal.x_column.clone(),
+                value: table.text(i, &cal.x_column)?.into(),
+                expected: "a value above the previous row's (x strictly increasing, no duplicates)"
+                    .into(),
+            });
         }
         t.push(x);
         y.push(table.number(i, &cal.y_column)? * cal.y_unit_to_si);
@@ -251,7 +285,9 @@ pub fn figure_slot_checks(
     checks: &mut CheckList,
 ) -> Result<String, HarnessError> {
     let dir = store.root.join("digitized");
-    let mut md = String::from("| Figure | Curve | Status | Peak paper | Peak ours | Sprague–Geers M / P / C | Russell RM / RP / RC |\n|---|---|---|---|---|---|---|\n");
+    let mut md = String::from(
+        "| Figure | Curve | Status | Peak paper | Peak ours | Sprague–Geers M / P / C | Russell RM / RP / RC |\n|---|---|---|---|---|---|---|\n",
+    );
     for (slot, ours) in slots {
         match load_digitized(&dir, slot.stem)? {
             None => md.push_str(&format!(
@@ -306,7 +342,12 @@ pub fn figure_slot_checks(
 }
 
 /// A figure built from panels.
-pub fn figure(file_name: &str, caption: &str, panels: &[crate::figure::Panel], columns: usize) -> Figure {
+pub fn figure(
+    file_name: &str,
+    caption: &str,
+    panels: &[crate::figure::Panel],
+    columns: usize,
+) -> Figure {
     Figure {
         file_name: file_name.into(),
         caption: caption.into(),
@@ -315,7 +356,11 @@ pub fn figure(file_name: &str, caption: &str, panels: &[crate::figure::Panel], c
 }
 
 /// A plotted series from a history: x in ms, y by `f`.
-pub fn history_series(label: &str, h: &crate::simulate::History, f: impl Fn(&crate::simulate::Sample) -> f64) -> crate::figure::Series {
+pub fn history_series(
+    label: &str,
+    h: &crate::simulate::History,
+    f: impl Fn(&crate::simulate::Sample) -> f64,
+) -> crate::figure::Series {
     crate::figure::Series {
         label: label.into(),
         points: h.samples.iter().map(|s| (s.t_s * 1e3, f(s))).collect(),
@@ -324,8 +369,14 @@ pub fn history_series(label: &str, h: &crate::simulate::History, f: impl Fn(&cra
 }
 
 /// A history component as a curve.
-pub fn history_curve(h: &crate::simulate::History, f: impl Fn(&crate::simulate::Sample) -> f64) -> Curve {
-    Curve::new(h.samples.iter().map(|s| s.t_s).collect(), h.samples.iter().map(f).collect())
+pub fn history_curve(
+    h: &crate::simulate::History,
+    f: impl Fn(&crate::simulate::Sample) -> f64,
+) -> Curve {
+    Curve::new(
+        h.samples.iter().map(|s| s.t_s).collect(),
+        h.samples.iter().map(f).collect(),
+    )
 }
 
 /// Thresholds bracketing "comparable": two curves part when they differ by more than this

@@ -124,7 +124,7 @@ fn plate_for(row: &Row, stacking: CfrpStacking, file: &str) -> Result<Plate, Har
 }
 
 /// (in air, in water original, in water improved) [Hz].
-fn frequencies(plate: &Plate, mode: Mode, reading: &Reading) -> [f64; 3] {
+pub(crate) fn frequencies(plate: &Plate, mode: Mode, reading: &Reading) -> [f64; 3] {
     let water = paper::SEA_WATER;
     [
         plate.frequency_in_air_hz(mode, reading),
@@ -136,7 +136,7 @@ fn frequencies(plate: &Plate, mode: Mode, reading: &Reading) -> [f64; 3] {
 /// Worst-case change of the three frequencies when each Table 2 constant moves by half a unit
 /// of its last printed digit (E11 = 138 ± 0.5 GPa, E22 = 8.98 ± 0.005 GPa, ν12 = 0.281 ±
 /// 0.0005, G12 = G13 = 3.66 ± 0.005 GPa, G23 = 3.24 ± 0.005 GPa), summed linearly.
-fn lamina_rounding_hz(plate: &Plate, mode: Mode, reading: &Reading) -> [f64; 3] {
+pub(crate) fn lamina_rounding_hz(plate: &Plate, mode: Mode, reading: &Reading) -> [f64; 3] {
     let base = frequencies(plate, mode, reading);
     let perturb: [fn(&mut Lamina); 5] = [
         |l| l.e1_pa += 0.5e9,
@@ -518,7 +518,11 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let mut min_ratio = f64::INFINITY;
     let (mut err_orig, mut err_impr) = (Vec::new(), Vec::new());
     for row in &rows {
-        let f = frequencies(&plate_for(row, CfrpStacking::default(), FILE)?, row.mode, &reading);
+        let f = frequencies(
+            &plate_for(row, CfrpStacking::default(), FILE)?,
+            row.mode,
+            &reading,
+        );
         min_ratio = min_ratio.min(f[1] / f[0]).min(f[2] / f[0]);
         err_orig.push((f[1] - row.water_numerical.value) / row.water_numerical.value);
         err_impr.push((f[2] - row.water_numerical.value) / row.water_numerical.value);
@@ -566,8 +570,14 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         })?;
     let cfrp_thick = paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
     let ms = cfrp_thick.areal_mass_kg_per_m2();
-    let mf_lsdyna = ms * ((thick_cfrp_11.air_numerical.value / thick_cfrp_11.water_numerical.value).powi(2) - 1.0);
-    let mf_greenspon = cfrp_thick.added_mass_kg_per_m2(&paper::SEA_WATER, Mode { m: 1, n: 1 }, AddedMassModel::Greenspon, &reading);
+    let mf_lsdyna = ms
+        * ((thick_cfrp_11.air_numerical.value / thick_cfrp_11.water_numerical.value).powi(2) - 1.0);
+    let mf_greenspon = cfrp_thick.added_mass_kg_per_m2(
+        &paper::SEA_WATER,
+        Mode { m: 1, n: 1 },
+        AddedMassModel::Greenspon,
+        &reading,
+    );
     let gap = "LS-DYNA/USA added mass above Greenspon, thick CFRP [1,1]";
     checks.push(
         gap,

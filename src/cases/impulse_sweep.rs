@@ -1,0 +1,183 @@
+//! Sec. 5.2.1, Fig. 9: the thick CFRP plate under P0 = 0.75–2.6 MPa with τ = 1.3 ms: peak central
+//! deflection and peak strain energy against the applied impulse, DAA1 without cavitation
+//! (improved added mass, 36 modes) against the two-step approach (Appendix C).
+
+use super::CaseOutput;
+use super::support::Claim;
+use crate::added_mass::AddedMassModel;
+use crate::compare::{CheckList, Expected, Relation, Tolerance};
+use crate::daa1::ModalSystem;
+use crate::error::HarnessError;
+use crate::figure::{Panel, Series};
+use crate::incident::IncidentWave;
+use crate::interpretation::{CfrpStacking, Reading};
+use crate::numfmt::sig;
+use crate::paper;
+use crate::reference::ReferenceStore;
+use crate::scenario::Scheme;
+use crate::simulate::{simulate, solver};
+use crate::two_step::two_step;
+
+pub const NAME: &str = "impulse_sweep";
+pub const TITLE: &str = "Sec. 5.2.1, Fig. 9: CFRP plate under varying peak pressure";
+
+const TAU_S: f64 = 1.3e-3;
+const PRESSURES_MPA: [f64; 8] = [0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.6];
+
+pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    let plate = paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
+    let reading = Reading::default();
+    let water = paper::SEA_WATER;
+    let h = plate.thickness_m();
+    let mut checks = CheckList::new(NAME);
+    let (mut w_d, mut w_t, mut u_d, mut u_t) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut md = String::from(
+        "| P0 [MPa] | I0 [N·s/m²] | w_max/h DAA1 | w_max/h two-step | U_max DAA1 [J] | U_max two-step [J] |\n|---|---|---|---|---|---|\n",
+    );
+    let (mut worst_w, mut worst_u, mut max_ratio) = (0.0f64, 0.0f64, 0.0f64);
+    for p in PRESSURES_MPA {
+        let wave = IncidentWave::Exponential {
+            peak_pressure_pa: p * 1e6,
+            decay_time_s: TAU_S,
+        };
+        let sys = ModalSystem::plate(
+            water,
+            wave,
+            &plate,
+            6,
+            AddedMassModel::PAPER_IMPROVED,
+            &reading,
+        );
+        let hist = simulate(&sys, &solver(Scheme::Nsfd, 1e-7, 1e-3), &[]).expect("valid run");
+        let ts = two_step(
+            &water,
+            &wave,
+            &plate,
+            6,
+            AddedMassModel::Greenspon,
+            &reading,
+            20_000,
+        )
+        .expect("exponential");
+        let i0 = p * 1e6 * TAU_S;
+        let (wd, wt) = (hist.peak_deflection().0 / h, ts.peak_deflection_m / h);
+        let (ud, ut) = (hist.peak_strain_energy, ts.peak_strain_energy_j);
+        worst_w = worst_w.max(wt / wd);
+        worst_u = worst_u.max(ut / ud);
+        max_ratio = max_ratio.max(wd);
+        w_d.push((p, wd));
+        w_t.push((p, wt));
+        u_d.push((i0, ud));
+        u_t.push((i0, ut));
+        md.push_str(&format!(
+            "| {p} | {} | {} | {} | {} | {} |\n",
+            sig(i0, 4),
+            sig(wd, 4),
+            sig(wt, 4),
+            sig(ud, 4),
+            sig(ut, 4)
+        ));
+    }
+    let under_w = "two-step underestimates the peak deflection in all cases";
+    checks.push(
+        under_w,
+        "Sec. 5.2.1: \"the results of analytical (two-step) approach underestimate in all cases\"; largest ratio two-step / DAA1 of w_max over the sweep",
+        worst_w,
+        1.0,
+        "1",
+        Relation::AtMost,
+        Tolerance::absolute(0.0, "one-sided claim"),
+        Expected::Pass,
+    );
+    let under_u = "two-step underestimates the peak strain energy in all cases";
+    checks.push(
+        under_u,
+        "Sec. 5.2.1: \"the results of analytical (two-step) approach underestimate in all cases\"; largest ratio two-step / DAA1 of the peak strain energy over the sweep",
+        worst_u,
+        1.0,
+        "1",
+        Relation::AtMost,
+        Tolerance::absolute(0.0, "one-sided claim"),
+        Expected::Pass,
+    );
+    let half = "peak deflection below half the plate thickness";
+    checks.push(
+        half,
+        "Sec. 5.2.1: \"the resulting peak deflection is limited to be less than half the plate thickness\"; largest w_max/h of DAA1 over the sweep",
+        max_ratio,
+        0.5,
+        "1",
+        Relation::AtMost,
+        Tolerance::absolute(0.0, "one-sided claim"),
+        Expected::Pass,
+    );
+    let claims = vec![
+        Claim::tested(
+            "Sec. 5.2.1",
+            "the results of analytical (two-step) approach underestimate in all cases (deflection)",
+            under_w,
+        ),
+        Claim::tested(
+            "Sec. 5.2.1",
+            "the results of analytical (two-step) approach underestimate in all cases (strain energy)",
+            under_u,
+        ),
+        Claim::tested(
+            "Sec. 5.2.1",
+            "the resulting peak deflection is limited to be less than half the plate thickness",
+            half,
+        ),
+        Claim::untestable(
+            "Sec. 5.2.1",
+            "the analytical results with DAA1 approach correlate quite well with the LS-DYNA/USA (DAA1) results ... Relative discrepancy is found to be within ±10% only",
+            "needs the LS-DYNA/USA points of Fig. 9 (awaiting digitization)",
+        ),
+    ];
+    let panels = [
+        Panel {
+            title: "Fig. 9(a) dimensionless peak deflection".into(),
+            x_label: "P0 [MPa]".into(),
+            y_label: "w_max/h [-]".into(),
+            series: vec![
+                Series {
+                    label: "DAA1 without cavitation".into(),
+                    points: w_d,
+                    markers: true,
+                },
+                Series {
+                    label: "two-step (Appendix C)".into(),
+                    points: w_t,
+                    markers: true,
+                },
+            ],
+        },
+        Panel {
+            title: "Fig. 9(b) peak strain energy".into(),
+            x_label: "I0 = P0·τ [N·s/m²]".into(),
+            y_label: "U_max [J]".into(),
+            series: vec![
+                Series {
+                    label: "DAA1 without cavitation".into(),
+                    points: u_d,
+                    markers: true,
+                },
+                Series {
+                    label: "two-step (Appendix C)".into(),
+                    points: u_t,
+                    markers: true,
+                },
+            ],
+        },
+    ];
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Fig. 9: peak central deflection and peak strain energy of the thick CFRP plate against the peak pressure / applied impulse, DAA1 against the two-step approach.".into(),
+        checks: checks.records,
+        sections: vec![("Sweep (LS-DYNA/USA points of Fig. 9: awaiting digitization)".into(), md)],
+        interpretations: vec![],
+        figures: vec![super::support::figure("fig9_impulse_sweep.svg", "Fig. 9 — thick CFRP plate, τ = 1.3 ms; LS-DYNA/USA points await digitization", &panels, 2)],
+        notes: vec!["Strain energy U = Σ ½·Kmn·Wmn²·ab/4 from the condensed FSDT stiffness (no rotatory inertia), sampled at the output steps.".into()],
+        claims,
+    })
+}

@@ -1,0 +1,206 @@
+//! Sec. 5.2.2, Table 4 and Fig. 10: the six TNT load cases on the thick CFRP plate (a/h = 17.4),
+//! DAA1 without cavitation (improved added mass, 36 modes, Sec. 5) and the two-step approach
+//! (Appendix C), as the dimensionless peak deflection ŵ = ρw·cw·w_max/(2·P0·τ), Eq. (30), against
+//! τ/T0 with T0 = 1/(4 f0). The loads are the printed P0 and τ of Table 4 (the paper's runs), so
+//! this case does not depend on the unprinted similitude constants.
+
+use super::CaseOutput;
+use super::support::{Claim, prose, prose_values};
+use crate::added_mass::AddedMassModel;
+use crate::compare::{CheckList, Expected, Relation, Tolerance};
+use crate::daa1::ModalSystem;
+use crate::error::HarnessError;
+use crate::figure::{Panel, Series};
+use crate::incident::IncidentWave;
+use crate::interpretation::{CfrpStacking, Reading};
+use crate::numfmt::sig;
+use crate::paper;
+use crate::plate::Mode;
+use crate::reference::ReferenceStore;
+use crate::scenario::Scheme;
+use crate::simulate::{simulate, solver};
+use crate::two_step::two_step;
+
+pub const NAME: &str = "psi_sweep";
+pub const TITLE: &str = "Sec. 5.2.2, Table 4 and Fig. 10: FSI parameter sweep";
+
+const TIME_STEP_S: f64 = 1e-7;
+const DURATION_S: f64 = 1e-3;
+
+pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    let table = store.table("paper/table4_load_cases.csv")?;
+    let prose_all = prose_values(store)?;
+    let f0_stated = prose(&prose_all, "thick_cfrp_f0")?;
+    let upper = prose(&prose_all, "psi_sweep_validity_tau_over_t0")?;
+    let lower = prose(&prose_all, "psi_sweep_two_step_tau_over_t0")?;
+    let plate = paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
+    let reading = Reading::default();
+    let water = paper::SEA_WATER;
+    let ms = plate.areal_mass_kg_per_m2();
+    let rc = water.impedance_pa_s_per_m();
+    let mut checks = CheckList::new(NAME);
+
+    let fundamental = Mode { m: 1, n: 1 };
+    let f0 = plate.frequency_in_air_hz(fundamental, &reading);
+    let f0_rounding = super::table3::lamina_rounding_hz(&plate, fundamental, &reading)[0];
+    checks.push(
+        "f0 of the thick CFRP plate",
+        f0_stated.source(),
+        f0,
+        f0_stated.printed.value,
+        "Hz",
+        Relation::Near,
+        Tolerance::absolute(
+            f0_stated.printed.half_unit + f0_rounding,
+            format!(
+                "printed to ±0.5 Hz, plus ±{} Hz from the rounding of the Table 2 lamina constants",
+                sig(f0_rounding, 2)
+            ),
+        ),
+        Expected::Pass,
+    );
+    let t0 = 1.0 / (4.0 * f0);
+    let tau_at = |psi: f64| psi * ms / rc;
+    let bound_cause = "with T0 = 1/(4 f0) = 86 µs (stated in Sec. 3.3) and τ = ψ·ms/(ρw·cw), ψ = 33 gives τ/T0 = 2.23 and ψ = 8.7 gives 0.59: the stated pairs (2.1, 33) and (0.57, 8.7) are not consistent with the paper's own T0";
+    checks.push(
+        "tau/T0 at psi = 33",
+        upper.source(),
+        tau_at(33.0) / t0,
+        upper.printed.value,
+        "1",
+        Relation::Near,
+        upper.tolerance(1.0),
+        Expected::KnownDiscrepancy {
+            cause: bound_cause.into(),
+        },
+    );
+    checks.push(
+        "tau/T0 at psi = 8.7",
+        lower.source(),
+        tau_at(8.7) / t0,
+        lower.printed.value,
+        "1",
+        Relation::Near,
+        lower.tolerance(1.0),
+        Expected::KnownDiscrepancy {
+            cause: bound_cause.into(),
+        },
+    );
+
+    let mut md = String::from(
+        "| Case | P0 [MPa] | τ [ms] | ψ | τ/T0 | ŵ DAA1 | ŵ two-step | two-step / DAA1 |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    let (mut daa1_pts, mut two_pts) = (Vec::new(), Vec::new());
+    let mut claims = Vec::new();
+    for i in 0..table.rows.len() {
+        let case = table.text(i, "case")?.to_string();
+        let p0 = table.printed(i, "p0_mpa")?.value * 1e6;
+        let tau = table.printed(i, "tau_ms")?.value * 1e-3;
+        let wave = IncidentWave::Exponential {
+            peak_pressure_pa: p0,
+            decay_time_s: tau,
+        };
+        let psi = water.fsi_parameter(tau, ms);
+        let sys = ModalSystem::plate(
+            water,
+            wave,
+            &plate,
+            6,
+            AddedMassModel::PAPER_IMPROVED,
+            &reading,
+        );
+        let h =
+            simulate(&sys, &solver(Scheme::Nsfd, TIME_STEP_S, DURATION_S), &[]).expect("valid run");
+        let w_taylor = 2.0 * p0 * tau / rc;
+        let w_daa1 = h.peak_deflection().0 / w_taylor;
+        let ts = two_step(
+            &water,
+            &wave,
+            &plate,
+            6,
+            AddedMassModel::Greenspon,
+            &reading,
+            20_000,
+        )
+        .expect("exponential wave");
+        let w_two = ts.peak_deflection_m / w_taylor;
+        let ratio = tau / t0;
+        daa1_pts.push((ratio, w_daa1));
+        two_pts.push((ratio, w_two));
+        md.push_str(&format!(
+            "| {case} | {} | {} | {} | {} | {} | {} | {} |\n",
+            sig(p0 / 1e6, 4),
+            sig(tau * 1e3, 4),
+            sig(psi, 4),
+            sig(ratio, 3),
+            sig(w_daa1, 4),
+            sig(w_two, 4),
+            sig(w_two / w_daa1, 3)
+        ));
+        if psi >= 33.0 {
+            let name = format!("case {case}: two-step below DAA1 (psi = {})", sig(psi, 3));
+            checks.push(
+                name.clone(),
+                "Sec. 5.2.2: \"all the results of analytical (two-step) approach are underestimated in that region\" (τ/T0 ≥ 2.1, ψ ≥ 33); ŵ two-step against ŵ DAA1",
+                w_two,
+                w_daa1,
+                "1",
+                Relation::AtMost,
+                Tolerance::absolute(0.0, "one-sided claim"),
+                Expected::Pass,
+            );
+            claims.push(Claim::tested(
+                "Sec. 5.2.2",
+                &format!("all the results of analytical (two-step) approach are underestimated in that region (case {case})"),
+                &name,
+            ));
+        }
+    }
+    claims.push(Claim::untestable(
+        "Sec. 5.2.2",
+        "Both of the LS-DYNA/USA (DAA1) results (with/without cavitation) converge to that of the analytical ones and the discrepancy is found to be within ±15%",
+        "needs the LS-DYNA/USA points of Fig. 10 (awaiting digitization)",
+    ));
+    claims.push(Claim::untestable(
+        "Sec. 5.2.2",
+        "the two-step approach seems to converge to the numerical model with cavitation notably before τ/T0 < 0.57 (ψ < 8.7)",
+        "needs the LS-DYNA/USA points of Fig. 10 with cavitation",
+    ));
+    claims.push(Claim::untestable(
+        "Sec. 5.2.2",
+        "the present analytical (DAA1) approach underestimates the response since this model allows negative pressures",
+        "needs LS-DYNA/USA with cavitation; our plate model has no cavitation (Sec. 2.2)",
+    ));
+    let panel = Panel {
+        title: "Fig. 10 dimensionless peak deflection vs τ/T0".into(),
+        x_label: "τ/T0 [-]".into(),
+        y_label: "ŵ_max = ρw·cw·w_max/(2 P0 τ) [-]".into(),
+        series: vec![
+            Series {
+                label: "DAA1 without cavitation (improved, 36 modes)".into(),
+                points: daa1_pts,
+                markers: true,
+            },
+            Series {
+                label: "two-step (Appendix C)".into(),
+                points: two_pts,
+                markers: true,
+            },
+        ],
+    };
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Fig. 10: ŵ_max of Eq. (30) for the six Table 4 loads, DAA1 without cavitation against the two-step approach, and the stated validity bounds in τ/T0."
+            .into(),
+        checks: checks.records,
+        sections: vec![(
+            "Sweep (LS-DYNA/USA points of Fig. 10: awaiting digitization)".into(),
+            format!("{md}\nT0 = 1/(4 f0) = {} µs with our f0 = {} Hz.\n", sig(t0 * 1e6, 4), sig(f0, 5)),
+        )],
+        interpretations: vec![],
+        figures: vec![super::support::figure("fig10_psi_sweep.svg", "Fig. 10 — FSI parameter sweep, thick CFRP plate; LS-DYNA/USA points await digitization", &[panel], 1)],
+        notes: vec!["The two-step approach uses Greenspon's added mass, as Appendix C prints (Eq. (26)); DAA1 uses the improved Eq. (28) as Sec. 5 states for all parametric studies.".into()],
+        claims,
+    })
+}

@@ -1,0 +1,169 @@
+//! Sec. 5.1, Fig. 8: w_max/h of the thin (a = 400 mm, a/h = 69.4) and thick (a = 100 mm,
+//! a/h = 17.4) steel plates under step pressures of 10–100 kPa and 2–24 MPa; improved added
+//! mass, 36 modes, no cavitation. DAA1 is linear in P0; the pressure at which w_max/h reaches
+//! 0.5 — the stated validity limit — is reported.
+
+use super::CaseOutput;
+use super::support::{Claim, prose, prose_values};
+use crate::added_mass::AddedMassModel;
+use crate::compare::{CheckList, Expected, Relation, Tolerance};
+use crate::daa1::ModalSystem;
+use crate::error::HarnessError;
+use crate::figure::{Panel, Series};
+use crate::incident::IncidentWave;
+use crate::interpretation::Reading;
+use crate::numfmt::sig;
+use crate::paper;
+use crate::reference::ReferenceStore;
+use crate::scenario::Scheme;
+use crate::simulate::{simulate, solver};
+
+pub const NAME: &str = "step_sweep";
+pub const TITLE: &str = "Sec. 5.1, Fig. 8: steel plates under step pressures";
+
+struct Plate {
+    label: &'static str,
+    side_m: f64,
+    pressures_pa: Vec<f64>,
+    unit: (&'static str, f64),
+    time_step_s: f64,
+    duration_s: f64,
+}
+
+pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    let prose_all = prose_values(store)?;
+    let limit = prose(&prose_all, "validity_deflection_ratio")?;
+    let reading = Reading::default();
+    let water = paper::SEA_WATER;
+    let mut checks = CheckList::new(NAME);
+    let plates = [
+        Plate {
+            label: "thin",
+            side_m: paper::THIN_SIDE_M,
+            pressures_pa: (1..=10).map(|k| k as f64 * 10e3).collect(),
+            unit: ("kPa", 1e3),
+            // Step rule π/(200 ω11) = 14 µs for the thin plate; 1 µs over 15 ms (first peak ≈ 6 ms).
+            time_step_s: 1e-6,
+            duration_s: 15e-3,
+        },
+        Plate {
+            label: "thick",
+            side_m: paper::THICK_SIDE_M,
+            pressures_pa: (1..=12).map(|k| k as f64 * 2e6).collect(),
+            unit: ("MPa", 1e6),
+            time_step_s: 1e-7,
+            duration_s: 1e-3,
+        },
+    ];
+    let mut panels = Vec::new();
+    let mut md = String::from(
+        "| Plate | a/h | w_max/h per unit pressure [1/MPa] | P0 at w_max/h = 0.5 | spread of (w_max/h)/P0 over the sweep |\n|---|---|---|---|---|\n",
+    );
+    let mut slopes = Vec::new();
+    let mut claims = Vec::new();
+    for p in &plates {
+        let plate = paper::steel_plate(p.side_m);
+        let h = plate.thickness_m();
+        let mut points = Vec::new();
+        let mut per_pa = Vec::new();
+        for &p0 in &p.pressures_pa {
+            let sys = ModalSystem::plate(
+                water,
+                IncidentWave::Step {
+                    peak_pressure_pa: p0,
+                },
+                &plate,
+                6,
+                AddedMassModel::PAPER_IMPROVED,
+                &reading,
+            );
+            let hist = simulate(
+                &sys,
+                &solver(Scheme::Nsfd, p.time_step_s, p.duration_s),
+                &[],
+            )
+            .expect("valid run");
+            let ratio = hist.peak_deflection().0 / h;
+            points.push((p0 / p.unit.1, ratio));
+            per_pa.push(ratio / p0);
+        }
+        let mean = per_pa.iter().sum::<f64>() / per_pa.len() as f64;
+        let spread = per_pa
+            .iter()
+            .map(|s| ((s - mean) / mean).abs())
+            .fold(0.0, f64::max);
+        let name = format!("{} plate: w_max/h linear in P0", p.label);
+        checks.push(
+            name.clone(),
+            "Sec. 5.1: \"the analytical (DAA1) results are linearly proportional to the peak pressures\"; largest relative deviation of (w_max/h)/P0 from its mean over the sweep",
+            spread,
+            0.0,
+            "1",
+            Relation::Near,
+            Tolerance::absolute(1e-9, "exact proportionality up to rounding (the model is linear; this guards against a non-linear change such as a cavitation clamp)"),
+            Expected::Pass,
+        );
+        claims.push(Claim::tested("Sec. 5.1", &format!("the analytical (DAA1) results are linearly proportional to the peak pressures ({} plate)", p.label), &name));
+        let p_half = limit.printed.value / mean;
+        slopes.push(mean);
+        md.push_str(&format!(
+            "| {} | {} | {} | {} {} | {} |\n",
+            p.label,
+            sig(p.side_m / h, 3),
+            sig(mean * 1e6, 4),
+            sig(p_half / p.unit.1, 4),
+            p.unit.0,
+            sig(spread, 2)
+        ));
+        let x_end = p.pressures_pa[p.pressures_pa.len() - 1] / p.unit.1;
+        panels.push(Panel {
+            title: format!(
+                "Fig. 8 {} steel plate (a/h = {})",
+                p.label,
+                sig(p.side_m / h, 3)
+            ),
+            x_label: format!("P0 [{}]", p.unit.0),
+            y_label: "w_max/h [-]".into(),
+            series: vec![
+                Series {
+                    label: "DAA1 (improved added mass, 36 modes)".into(),
+                    points,
+                    markers: true,
+                },
+                Series {
+                    label: "w_max/h = 0.5 (stated validity limit)".into(),
+                    points: vec![(0.0, 0.5), (x_end, 0.5)],
+                    markers: false,
+                },
+            ],
+        });
+    }
+    let stiffer = "thick plate deflects less per unit pressure than the thin plate";
+    checks.push(
+        stiffer,
+        "Sec. 5.1: \"The thick plate (small a/h ratio) appears to withstand linearly much higher pressures accompanied by lower w_max/h results\"; (w_max/h)/P0 thick against thin",
+        slopes[1],
+        slopes[0],
+        "1/Pa",
+        Relation::AtMost,
+        Tolerance::absolute(0.0, "one-sided claim"),
+        Expected::Pass,
+    );
+    claims.push(Claim::tested("Sec. 5.1", "The thick plate (small a/h ratio) appears to withstand linearly much higher pressures accompanied by lower w_max/h results", stiffer));
+    claims.push(Claim::untestable(
+        "Sec. 5.1",
+        "the current analytical (DAA1) results correlate well with those of LS-DYNA/USA (DAA1) up to w_max/h ≤ 0.5",
+        "needs the LS-DYNA/USA points of Fig. 8 (awaiting digitization); the pressure at which our w_max/h reaches 0.5 is in the table",
+    ));
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Fig. 8: w_max/h against the step pressure for the thin and thick steel plates, and the pressure at which the stated validity limit w_max/h = 0.5 is reached.".into(),
+        checks: checks.records,
+        sections: vec![("Sweeps (LS-DYNA/USA points of Fig. 8: awaiting digitization)".into(), md)],
+        interpretations: vec![],
+        figures: vec![super::support::figure("fig8_step_sweep.svg", "Fig. 8 — steel plates under step pressures; LS-DYNA/USA points await digitization", &panels, 2)],
+        notes: vec![],
+        claims,
+    })
+}

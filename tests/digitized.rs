@@ -1,0 +1,157 @@
+//! The digitized-figure path end to end: a WebPlotDigitizer-style CSV and its calibration sidecar
+//! placed in `reference/digitized/` make the figure's curve checks run with no code change.
+//! The fixture curve is synthetic — our own CFRP deflection history, scaled — written into a
+//! temporary copy of `reference/` by the test itself; it is not a reference value.
+use std::path::Path;
+use undex_daa::cases;
+use undex_daa::compare::Status;
+use undex_daa::reference::ReferenceStore;
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let target = to.join(e.file_name());
+        if e.path().is_dir() {
+            copy_dir(&e.path(), &target);
+        } else {
+            std::fs::copy(e.path(), target).unwrap();
+        }
+    }
+}
+
+const CALIBRATION: &str = r#"
+figure = "Fig. 5(a)"
+curve = "LS-DYNA/USA (DAA1) without cavitation"
+x_column = "t_ms"
+y_column = "w_center_mm"
+x_unit_to_si = 1e-3
+y_unit_to_si = 1e-3
+image_width_px = 1200
+image_height_px = 800
+x_axis_min = 0.0
+x_axis_max = 2.0
+y_axis_min = -0.5
+y_axis_max = 2.0
+plot_width_px = 1000
+plot_height_px = 650
+"#;
+
+/// A temporary reference store with a digitized Fig. 5(a) curve: ours scaled by `scale` in w.
+fn store_with_curve(scale: f64) -> (tempfile::TempDir, ReferenceStore) {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path().join("reference");
+    copy_dir(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"),
+        &root,
+    );
+    let bundled = ReferenceStore::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference"));
+    let out = (cases::find("cfrp_exponential").unwrap().run)(&bundled).unwrap();
+    let fig = out
+        .figures
+        .iter()
+        .find(|f| f.file_name == "fig5_cfrp.svg")
+        .unwrap();
+    assert!(!fig.svg.is_empty());
+    // Our own history, sampled like a digitizer would (every 20 µs), from the library directly.
+    let system = undex_daa::daa1::ModalSystem::plate(
+        undex_daa::paper::SEA_WATER,
+        undex_daa::incident::IncidentWave::Exponential {
+            peak_pressure_pa: 1.5e6,
+            decay_time_s: 1.3e-3,
+        },
+        &undex_daa::paper::cfrp_plate(0.1, Default::default()),
+        12,
+        undex_daa::added_mass::AddedMassModel::Greenspon,
+        &Default::default(),
+    );
+    let h = undex_daa::simulate::simulate(
+        &system,
+        &undex_daa::simulate::solver(undex_daa::scenario::Scheme::Nsfd, 1e-7, 2e-3),
+        &[],
+    )
+    .unwrap();
+    let mut csv = String::from("\u{feff}t_ms,w_center_mm\r\n");
+    for s in h.samples.iter().step_by(200) {
+        csv.push_str(&format!("{},{}\r\n", s.t_s * 1e3, s.w_m * 1e3 * scale));
+    }
+    std::fs::write(root.join("digitized/fig5a_lsdyna_no_cavitation.csv"), csv).unwrap();
+    std::fs::write(
+        root.join("digitized/fig5a_lsdyna_no_cavitation.toml"),
+        CALIBRATION,
+    )
+    .unwrap();
+    (dir, ReferenceStore::new(root))
+}
+
+fn run(store: &ReferenceStore) -> Result<cases::CaseOutput, undex_daa::error::HarnessError> {
+    (cases::find("cfrp_exponential").unwrap().run)(store)
+}
+
+#[test]
+fn digitized_curve_within_tolerance_passes_and_is_reported() {
+    let (_dir, store) = store_with_curve(1.05);
+    let out = run(&store).unwrap();
+    let peak = out
+        .checks
+        .iter()
+        .find(|r| r.check.name == "Fig. 5(a) LS-DYNA/USA (DAA1) without cavitation peak value")
+        .expect("curve check added");
+    assert_eq!(peak.status, Status::Pass);
+    let time = out
+        .checks
+        .iter()
+        .find(|r| r.check.name.ends_with("without cavitation peak time"))
+        .unwrap();
+    assert_eq!(time.status, Status::Pass);
+    let table = &out
+        .sections
+        .iter()
+        .find(|s| s.0.starts_with("LS-DYNA"))
+        .unwrap()
+        .1;
+    assert!(table.contains("digitized, checked"), "{table}");
+    assert!(
+        table.contains("awaiting digitization"),
+        "other slots still wait"
+    );
+}
+
+#[test]
+fn digitized_curve_outside_tolerance_fails() {
+    // 30 % above ours: beyond the paper's ±15 % plus 2 px.
+    let (_dir, store) = store_with_curve(1.3);
+    let out = run(&store).unwrap();
+    let peak = out
+        .checks
+        .iter()
+        .find(|r| r.check.name.ends_with("without cavitation peak value"))
+        .unwrap();
+    assert_eq!(peak.status, Status::Fail);
+}
+
+#[test]
+fn digitized_curve_without_calibration_is_an_error_naming_the_file() {
+    let (dir, store) = store_with_curve(1.0);
+    std::fs::remove_file(
+        dir.path()
+            .join("reference/digitized/fig5a_lsdyna_no_cavitation.toml"),
+    )
+    .unwrap();
+    let err = run(&store).unwrap_err().to_string();
+    assert!(
+        err.contains("fig5a_lsdyna_no_cavitation.toml") && err.contains("calibration sidecar"),
+        "{err}"
+    );
+}
+
+#[test]
+fn non_monotonic_time_is_an_error_naming_line_and_value() {
+    let (dir, store) = store_with_curve(1.0);
+    let p = dir
+        .path()
+        .join("reference/digitized/fig5a_lsdyna_no_cavitation.csv");
+    std::fs::write(&p, "t_ms,w_center_mm\n0,0\n0.5,1\n0.5,1.1\n").unwrap();
+    let err = run(&store).unwrap_err().to_string();
+    assert!(err.contains(":4: column `t_ms`: value `0.5`"), "{err}");
+}

@@ -1,0 +1,14 @@
+//! Paper case `steel_step` (see `src/cases/steel_step.rs`). `cargo test steel_step` runs just this case: every check
+//! meets its declared outcome and the case summary matches `golden/steel_step.snap`.
+mod common;
+
+#[test]
+fn steel_step() {
+    let out = common::run_case("steel_step");
+    assert!(!out.checks.is_empty());
+    assert!(
+        !out.figures.is_empty(),
+        "every time-domain case draws its figure"
+    );
+    common::assert_case_and_snapshot(&out);
+}

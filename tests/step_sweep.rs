@@ -1,0 +1,14 @@
+//! Paper case `step_sweep` (see `src/cases/step_sweep.rs`). `cargo test step_sweep` runs just this case: every check
+//! meets its declared outcome and the case summary matches `golden/step_sweep.snap`.
+mod common;
+
+#[test]
+fn step_sweep() {
+    let out = common::run_case("step_sweep");
+    assert!(!out.checks.is_empty());
+    assert!(
+        !out.figures.is_empty(),
+        "every time-domain case draws its figure"
+    );
+    common::assert_case_and_snapshot(&out);
+}
