@@ -4,8 +4,9 @@ mod common;
 #[test]
 fn table3() {
     let out = common::run_case("table3");
-    // 16 rows × (3 reproduced + 3 validated + 3 recomputed discrepancies) + 4 interpretations.
-    assert_eq!(out.checks.len(), 16 * 9 + 4);
+    // 16 rows × (3 reproduced + 3 validated + 3 recomputed discrepancies) + 4 interpretations
+    // + 3 prose claims.
+    assert_eq!(out.checks.len(), 16 * 9 + 4 + 3);
     for i in &out.interpretations {
         assert_eq!(
             i.supported(),
