@@ -58,6 +58,18 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Time the schemes on the Table 5 workloads; write TIMING.md and its figure into --out.
+    Bench {
+        /// Print the CSV table (workload,scheme,time_step_s,...) instead of Markdown.
+        #[arg(long)]
+        csv: bool,
+        /// Folder for TIMING.md and timing_work_precision.svg.
+        #[arg(long, default_value = "report")]
+        out: PathBuf,
+        /// Repeats per timing (median and interquartile range are quoted).
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
+    },
     /// In-air and in-water frequencies of the plate of a scenario file (CSV on stdout).
     Modes {
         /// Scenario TOML with a [structure] of kind "plate".
@@ -155,6 +167,25 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
                     // A closed pipe (e.g. `| head`) is not an error worth a panic.
                     let _ = lock.write_all(csv.as_bytes());
                 }
+            }
+            Ok(0)
+        }
+        Command::Bench { csv, out, repeats } => {
+            let results = crate::bench::run(repeats);
+            std::fs::create_dir_all(&out)
+                .map_err(|e| anyhow::anyhow!("{}: cannot create: {e}", out.display()))?;
+            let md = crate::bench::timing_markdown(&results);
+            report::write_file_atomic(&out.join("TIMING.md"), md.as_bytes())?;
+            report::write_file_atomic(
+                &out.join("timing_work_precision.svg"),
+                crate::bench::work_precision_svg(&results).as_bytes(),
+            )?;
+            if csv {
+                let mut rows = results.table5.clone();
+                rows.extend(results.work_precision.iter().cloned());
+                print!("{}", crate::bench::to_csv(&rows));
+            } else {
+                print!("{md}");
             }
             Ok(0)
         }

@@ -9,6 +9,7 @@
 //! SI units throughout; every public quantity carries its unit in its name.
 
 pub mod added_mass;
+pub mod bench;
 pub mod cases;
 pub mod cli;
 pub mod compare;

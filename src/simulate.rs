@@ -54,14 +54,15 @@ pub enum SimulationError {
 
 fn sample(system: &ModalSystem, st: &ModalStates, t_s: f64) -> Sample {
     let pi = system.wave.pressure_pa(t_s);
-    let ms = system.areal_mass_kg_per_m2;
+    let inv_ms = 1.0 / system.areal_mass_kg_per_m2;
     let (mut w, mut v, mut a, mut p) = (0.0, 0.0, 0.0, 0.0);
-    for (k, m) in system.modes.iter().enumerate() {
-        let phi = system.probe[k];
-        w += phi * st.w_m[k];
-        v += phi * st.v_m_per_s[k];
-        p += phi * st.p_pa[k];
-        a += phi * (-m.omega_sq_per_s2 * st.w_m[k] + (m.load_coefficient * pi + st.p_pa[k]) / ms);
+    let modes = system.modes.iter().zip(&system.probe);
+    let state = st.w_m.iter().zip(&st.v_m_per_s).zip(&st.p_pa);
+    for ((m, phi), ((wk, vk), pk)) in modes.zip(state) {
+        w += phi * wk;
+        v += phi * vk;
+        p += phi * pk;
+        a += phi * (-m.omega_sq_per_s2 * wk + (m.load_coefficient * pi + pk) * inv_ms);
     }
     Sample {
         t_s,

@@ -11,6 +11,7 @@ pub mod step_sweep;
 pub mod support;
 pub mod table3;
 pub mod table4;
+pub mod timing;
 
 use crate::compare::CheckRecord;
 use crate::error::HarnessError;
@@ -146,6 +147,11 @@ pub fn registry() -> Vec<Case> {
             name: psi_sweep::NAME,
             title: psi_sweep::TITLE,
             run: psi_sweep::run_case,
+        },
+        Case {
+            name: timing::NAME,
+            title: timing::TITLE,
+            run: timing::run_case,
         },
     ]
 }

@@ -47,43 +47,54 @@ pub fn augmented_matrix(
 
 #[derive(Debug, Clone)]
 pub struct Exact {
-    /// Row-major 3×4 blocks of e^{MΔt} (the q row is the scalar e^{sΔt}, not stored).
-    phi: Vec<[f64; 12]>,
+    /// The 3×4 block of e^{MΔt} (the q row is the scalar e^{sΔt}, not stored), one vector per
+    /// entry (row-major index r·4 + c) so the step vectorizes across modes.
+    phi: [Vec<f64>; 12],
 }
 
 impl Exact {
     pub fn new(system: &ModalSystem, dt_s: f64) -> Exact {
         let s = system.wave.exponent_per_s();
-        let phi = system
-            .modes
-            .iter()
-            .map(|m| {
-                let e = (augmented_matrix(
-                    m,
-                    system.areal_mass_kg_per_m2,
-                    system.fluid.impedance_pa_s_per_m(),
-                    s,
-                ) * dt_s)
-                    .exp();
-                let mut b = [0.0; 12];
-                for r in 0..3 {
-                    for c in 0..4 {
-                        b[4 * r + c] = e[(r, c)];
-                    }
+        let mut phi: [Vec<f64>; 12] = Default::default();
+        for m in &system.modes {
+            let e = (augmented_matrix(
+                m,
+                system.areal_mass_kg_per_m2,
+                system.fluid.impedance_pa_s_per_m(),
+                s,
+            ) * dt_s)
+                .exp();
+            for r in 0..3 {
+                for c in 0..4 {
+                    phi[4 * r + c].push(e[(r, c)]);
                 }
-                b
-            })
-            .collect();
+            }
+        }
         Exact { phi }
     }
 
     pub fn step(&mut self, system: &ModalSystem, st: &mut ModalStates, t_n_s: f64) {
         let q = system.wave.pressure_pa(t_n_s);
-        for (k, e) in self.phi.iter().enumerate() {
-            let (w, v, p) = (st.w_m[k], st.v_m_per_s[k], st.p_pa[k]);
-            st.w_m[k] = e[0] * w + e[1] * v + e[2] * p + e[3] * q;
-            st.v_m_per_s[k] = e[4] * w + e[5] * v + e[6] * p + e[7] * q;
-            st.p_pa[k] = e[8] * w + e[9] * v + e[10] * p + e[11] * q;
+        let e = &self.phi;
+        let rows = e[0]
+            .iter()
+            .zip(&e[1])
+            .zip(&e[2])
+            .zip(&e[3])
+            .zip(e[4].iter().zip(&e[5]).zip(&e[6]).zip(&e[7]))
+            .zip(e[8].iter().zip(&e[9]).zip(&e[10]).zip(&e[11]));
+        let state = st
+            .w_m
+            .iter_mut()
+            .zip(st.v_m_per_s.iter_mut())
+            .zip(st.p_pa.iter_mut());
+        for ((((((a0, a1), a2), a3), (((b0, b1), b2), b3)), (((c0, c1), c2), c3)), ((w, v), p)) in
+            rows.zip(state)
+        {
+            let (w0, v0, p0) = (*w, *v, *p);
+            *w = a0 * w0 + a1 * v0 + a2 * p0 + a3 * q;
+            *v = b0 * w0 + b1 * v0 + b2 * p0 + b3 * q;
+            *p = c0 * w0 + c1 * v0 + c2 * p0 + c3 * q;
         }
     }
 }

@@ -73,17 +73,33 @@ impl Nsfd {
         let inv_ms = 1.0 / system.areal_mass_kg_per_m2;
         let rho_c = system.fluid.impedance_pa_s_per_m();
         let _ = self.dt_s;
-        for k in 0..self.cos.len() {
-            let (w, v, p) = (st.w_m[k], st.v_m_per_s[k], st.p_pa[k]);
-            let g = (self.load[k] * inc.pressure_pa + p) * inv_ms;
-            let so = self.sin_over_omega[k];
-            st.w_m[k] = w * self.cos[k] + v * so + g * self.one_minus_cos_over_omega_sq[k];
-            st.v_m_per_s[k] = -w * self.omega_sq[k] * so + v * self.cos[k] + g * so;
-            let accel_next = -self.omega_sq[k] * w + g;
-            st.p_pa[k] = p * self.decay[k]
-                + self.decay_gain[k]
-                    * (-rho_c * self.accel_lagged[k] + self.load[k] * inc.rate_pa_per_s);
-            self.accel_lagged[k] = accel_next;
+        let (pi, dpi) = (inc.pressure_pa, inc.rate_pa_per_s);
+        // Zipped slices: no bounds checks, so the loop vectorizes across modes.
+        let coefficients = self
+            .cos
+            .iter()
+            .zip(&self.sin_over_omega)
+            .zip(&self.one_minus_cos_over_omega_sq)
+            .zip(&self.omega_sq)
+            .zip(&self.load)
+            .zip(&self.decay)
+            .zip(&self.decay_gain);
+        let state = st
+            .w_m
+            .iter_mut()
+            .zip(st.v_m_per_s.iter_mut())
+            .zip(st.p_pa.iter_mut())
+            .zip(self.accel_lagged.iter_mut());
+        for (((((((cos, so), omc), w2), c), e), gain), (((w, v), p), a_lag)) in
+            coefficients.zip(state)
+        {
+            let (w0, v0, p0) = (*w, *v, *p);
+            let g = (c * pi + p0) * inv_ms;
+            *w = w0 * cos + v0 * so + g * omc;
+            *v = -w0 * w2 * so + v0 * cos + g * so;
+            let accel_next = -w2 * w0 + g;
+            *p = p0 * e + gain * (-rho_c * *a_lag + c * dpi);
+            *a_lag = accel_next;
         }
     }
 }

@@ -1,0 +1,40 @@
+//! Criterion benches of the inner step loops: one step of each scheme over the 144 modes of the
+//! thick CFRP Table 5 workload, and a whole short run with output. `cargo bench`.
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use undex_daa::bench::{WORKLOADS, system};
+use undex_daa::scenario::{Scheme, Solver};
+use undex_daa::schemes::{ModalStates, Stepper};
+
+fn steps(c: &mut Criterion) {
+    let sys = system(&WORKLOADS[1]);
+    // 1000 steps (0.1 ms) from the initial state per iteration: RK4 is unstable at 0.1 µs and
+    // would overflow over longer runs, and a long-decayed state would turn subnormal.
+    for scheme in [Scheme::Nsfd, Scheme::Exact, Scheme::Rk4] {
+        c.bench_function(&format!("{}_1000_steps_144_modes", scheme.name()), |b| {
+            b.iter_batched(
+                || (Stepper::new(scheme, &sys, 1e-7), ModalStates::initial(&sys)),
+                |(mut stepper, mut st)| {
+                    for n in 0..1000 {
+                        stepper.step(black_box(&sys), &mut st, n as f64 * 1e-7);
+                    }
+                    st
+                },
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    let solver = Solver {
+        scheme: Scheme::Nsfd,
+        time_step_s: 1e-7,
+        duration_s: 0.5e-3,
+        cavitation: false,
+        output_every: 10,
+    };
+    c.bench_function("nsfd_run_0.5ms_144_modes", |b| {
+        b.iter(|| undex_daa::simulate::simulate(black_box(&sys), &solver, &[]).unwrap())
+    });
+}
+
+criterion_group!(benches, steps);
+criterion_main!(benches);

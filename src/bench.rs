@@ -1,0 +1,474 @@
+//! `undex-daa bench`: cost per step and per mode-step of the three schemes on the Table 5
+//! workloads, and a work-precision comparison (error against the independent eigen-decomposition
+//! solution versus wall time). Timings depend on the machine: they go to `report/TIMING.md`,
+//! never into the deterministic validation report.
+
+use crate::added_mass::AddedMassModel;
+use crate::daa1::ModalSystem;
+use crate::figure::{Panel, Series};
+use crate::incident::IncidentWave;
+use crate::interpretation::{CfrpStacking, Reading};
+use crate::numfmt::sig;
+use crate::paper;
+use crate::scenario::{Scheme, Solver};
+use crate::simulate::{History, simulate};
+use crate::verification::EigenSolution;
+use statrs::statistics::{Data, Median, OrderStatistics};
+use std::time::Instant;
+
+/// A Table 5 workload.
+#[derive(Debug, Clone, Copy)]
+pub struct Workload {
+    pub name: &'static str,
+    pub side_m: f64,
+    pub termination_s: f64,
+    /// The paper's MATLAB time [s] and LS-DYNA/USA time [s], Table 5.
+    pub paper_analytical_s: f64,
+    pub paper_lsdyna_s: f64,
+}
+
+/// Table 5: thin CFRP (400 mm, 8 ms) and thick CFRP (100 mm, 5 ms); 144 modes, Δt = 0.1 µs,
+/// the exponential load of Sec. 3.3 (P0 = 1.5 MPa, τ = 1.3 ms), Greenspon added mass.
+pub const WORKLOADS: [Workload; 2] = [
+    Workload {
+        name: "thin_cfrp",
+        side_m: 0.4,
+        termination_s: 8e-3,
+        paper_analytical_s: 2.40,
+        paper_lsdyna_s: 208.0,
+    },
+    Workload {
+        name: "thick_cfrp",
+        side_m: 0.1,
+        termination_s: 5e-3,
+        paper_analytical_s: 1.96,
+        paper_lsdyna_s: 96.0,
+    },
+];
+
+pub const PAPER_TIME_STEP_S: f64 = 1e-7;
+pub const MODES_PER_DIRECTION: u32 = 12;
+
+pub fn system(w: &Workload) -> ModalSystem {
+    ModalSystem::plate(
+        paper::SEA_WATER,
+        IncidentWave::Exponential {
+            peak_pressure_pa: 1.5e6,
+            decay_time_s: 1.3e-3,
+        },
+        &paper::cfrp_plate(w.side_m, CfrpStacking::default()),
+        MODES_PER_DIRECTION,
+        AddedMassModel::Greenspon,
+        &Reading::default(),
+    )
+}
+
+/// One timed configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimingRow {
+    pub workload: String,
+    pub scheme: Scheme,
+    pub time_step_s: f64,
+    pub steps: u64,
+    pub modes: usize,
+    /// Median wall time over the repeats [s], and the interquartile range.
+    pub wall_s: f64,
+    pub wall_iqr_s: f64,
+    pub repeats: usize,
+    pub ns_per_mode_step: f64,
+    /// Max |w − w_ref| over the centre history / max |w_ref| (∞ if the run blew up).
+    pub max_rel_err: f64,
+    /// |peak − peak_ref| / peak_ref, peaks refined by a parabola through the discrete maximum.
+    pub peak_rel_err: f64,
+    /// The duration simulated (shorter than the workload's for runs that would take minutes).
+    pub duration_s: f64,
+}
+
+/// The peak of the centre deflection, refined by a parabola through the discrete maximum.
+pub fn refined_peak(h: &History) -> f64 {
+    let s = &h.samples;
+    let (i, _) = s
+        .iter()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |(bi, bw), (i, x)| {
+            if x.w_m > bw { (i, x.w_m) } else { (bi, bw) }
+        });
+    if i == 0 || i + 1 >= s.len() {
+        return s[i].w_m;
+    }
+    let (a, b, c) = (s[i - 1].w_m, s[i].w_m, s[i + 1].w_m);
+    let den = a - 2.0 * b + c;
+    if den == 0.0 {
+        b
+    } else {
+        b - 0.125 * (c - a) * (c - a) / den
+    }
+}
+
+/// The exact peak of the reference solution (golden-section search around the sampled maximum).
+pub fn reference_peak(eig: &EigenSolution, duration_s: f64) -> f64 {
+    let n = 20_000;
+    let (mut best_t, mut best) = (0.0, f64::NEG_INFINITY);
+    for k in 0..=n {
+        let t = duration_s * k as f64 / n as f64;
+        let w = eig.deflection_m(t);
+        if w > best {
+            best = w;
+            best_t = t;
+        }
+    }
+    let (mut lo, mut hi) = (
+        best_t - duration_s / n as f64,
+        best_t + duration_s / n as f64,
+    );
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..80 {
+        let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if eig.deflection_m(x1) > eig.deflection_m(x2) {
+            hi = x2;
+        } else {
+            lo = x1;
+        }
+    }
+    eig.deflection_m(0.5 * (lo + hi)).max(best)
+}
+
+/// Output interval of the bench runs: 1 µs (the histories' resolution), or every step when the
+/// step is longer.
+pub const OUTPUT_INTERVAL_S: f64 = 1e-6;
+
+pub fn output_every(time_step_s: f64) -> u64 {
+    ((OUTPUT_INTERVAL_S / time_step_s).round() as u64).max(1)
+}
+
+fn time_runs(system: &ModalSystem, solver: &Solver, repeats: usize) -> (History, Vec<f64>) {
+    let mut walls = Vec::with_capacity(repeats);
+    let mut last = None;
+    for _ in 0..repeats.max(1) {
+        let t0 = Instant::now();
+        let h = simulate(system, solver, &[]).expect("valid bench run");
+        walls.push(t0.elapsed().as_secs_f64());
+        last = Some(h);
+    }
+    (last.expect("at least one run"), walls)
+}
+
+/// Time one configuration and measure its error against the eigen-decomposition solution.
+#[allow(clippy::too_many_arguments)]
+pub fn measure(
+    workload: &Workload,
+    system: &ModalSystem,
+    eig: &EigenSolution,
+    ref_peak: f64,
+    scheme: Scheme,
+    time_step_s: f64,
+    duration_s: f64,
+    repeats: usize,
+    every_step: bool,
+) -> TimingRow {
+    let solver = Solver {
+        scheme,
+        time_step_s,
+        duration_s,
+        cavitation: false,
+        output_every: if every_step {
+            1
+        } else {
+            output_every(time_step_s)
+        },
+    };
+    let (h, walls) = time_runs(system, &solver, repeats);
+    let mut data = Data::new(walls.clone());
+    let wall = data.median();
+    let iqr = if walls.len() >= 4 {
+        data.interquartile_range()
+    } else {
+        0.0
+    };
+    let steps = crate::simulate::step_count(time_step_s, duration_s);
+    // The history error on at most ~5000 evenly spaced samples (the reference is costly).
+    let stride = (h.samples.len() / 5000).max(1);
+    let scale = h
+        .samples
+        .iter()
+        .step_by(stride)
+        .map(|s| eig.deflection_m(s.t_s).abs())
+        .fold(0.0, f64::max);
+    let max_err = h
+        .samples
+        .iter()
+        .step_by(stride)
+        .map(|s| {
+            if s.w_m.is_finite() {
+                (s.w_m - eig.deflection_m(s.t_s)).abs()
+            } else {
+                f64::INFINITY
+            }
+        })
+        .fold(0.0, f64::max)
+        / scale;
+    let peak = refined_peak(&h);
+    TimingRow {
+        workload: workload.name.into(),
+        scheme,
+        time_step_s,
+        steps,
+        modes: system.modes.len(),
+        wall_s: wall,
+        wall_iqr_s: iqr,
+        repeats: walls.len(),
+        ns_per_mode_step: wall * 1e9 / (steps as f64 * system.modes.len() as f64),
+        max_rel_err: if max_err.is_finite() {
+            max_err
+        } else {
+            f64::INFINITY
+        },
+        peak_rel_err: if peak.is_finite() {
+            ((peak - ref_peak) / ref_peak).abs()
+        } else {
+            f64::INFINITY
+        },
+        duration_s,
+    }
+}
+
+/// Everything `bench` measures.
+#[derive(Debug, Clone)]
+pub struct BenchResults {
+    /// Table 5 workloads at Δt = 0.1 µs.
+    pub table5: Vec<TimingRow>,
+    /// Work-precision runs on the thick plate up to 0.5 ms (past the peak at 0.33 ms).
+    /// Output at every step, so the peak is resolved at the scheme's own step.
+    pub work_precision: Vec<TimingRow>,
+}
+
+/// RK4's largest stable step on these workloads is set by the stiffest mode,
+/// Δt ≲ 2.8/(Df + ρc/ms) ≈ 0.2 ns; RK4 at the paper's step is timed over this many steps only.
+pub const RK4_UNSTABLE_STEPS: u64 = 2000;
+pub const WORK_PRECISION_DURATION_S: f64 = 0.5e-3;
+
+pub fn run(repeats: usize) -> BenchResults {
+    let mut table5 = Vec::new();
+    for w in &WORKLOADS {
+        let sys = system(w);
+        let eig = EigenSolution::new(&sys).expect("non-degenerate");
+        let peak = reference_peak(&eig, w.termination_s);
+        for scheme in [Scheme::Nsfd, Scheme::Exact] {
+            table5.push(measure(
+                w,
+                &sys,
+                &eig,
+                peak,
+                scheme,
+                PAPER_TIME_STEP_S,
+                w.termination_s,
+                repeats,
+                false,
+            ));
+        }
+        let short = RK4_UNSTABLE_STEPS as f64 * PAPER_TIME_STEP_S;
+        table5.push(measure(
+            w,
+            &sys,
+            &eig,
+            peak,
+            Scheme::Rk4,
+            PAPER_TIME_STEP_S,
+            short,
+            repeats,
+            false,
+        ));
+    }
+    let w = &WORKLOADS[1];
+    let sys = system(w);
+    let eig = EigenSolution::new(&sys).expect("non-degenerate");
+    let peak = reference_peak(&eig, WORK_PRECISION_DURATION_S);
+    let mut wp = Vec::new();
+    for dt in [8e-7, 4e-7, 2e-7, 1e-7, 5e-8, 2.5e-8] {
+        wp.push(measure(
+            w,
+            &sys,
+            &eig,
+            peak,
+            Scheme::Nsfd,
+            dt,
+            WORK_PRECISION_DURATION_S,
+            repeats,
+            true,
+        ));
+    }
+    for dt in [2e-6, 1e-6, 5e-7, 2e-7, 1e-7] {
+        wp.push(measure(
+            w,
+            &sys,
+            &eig,
+            peak,
+            Scheme::Exact,
+            dt,
+            WORK_PRECISION_DURATION_S,
+            repeats,
+            true,
+        ));
+    }
+    for dt in [2e-10, 1e-10] {
+        wp.push(measure(
+            w,
+            &sys,
+            &eig,
+            peak,
+            Scheme::Rk4,
+            dt,
+            WORK_PRECISION_DURATION_S,
+            1,
+            true,
+        ));
+    }
+    BenchResults {
+        table5,
+        work_precision: wp,
+    }
+}
+
+pub const CSV_HEADER: &str =
+    "workload,scheme,time_step_s,steps,modes,wall_s,ns_per_mode_step,max_rel_err";
+
+pub fn to_csv(rows: &[TimingRow]) -> String {
+    let mut out = format!("{CSV_HEADER}\n");
+    for r in rows {
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{}\n",
+            r.workload,
+            r.scheme.name(),
+            sig(r.time_step_s, 4),
+            r.steps,
+            r.modes,
+            sig(r.wall_s, 4),
+            sig(r.ns_per_mode_step, 4),
+            sig(r.max_rel_err, 3)
+        ));
+    }
+    out
+}
+
+fn rows_md(rows: &[TimingRow]) -> String {
+    let mut md = String::from(
+        "| workload | scheme | Δt [s] | duration [ms] | steps | modes | wall median [ms] | IQR [ms] | repeats | ns per mode-step | max rel. error (history) | peak rel. error |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        md.push_str(&format!(
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.workload,
+            r.scheme.name(),
+            sig(r.time_step_s, 3),
+            sig(r.duration_s * 1e3, 3),
+            r.steps,
+            r.modes,
+            sig(r.wall_s * 1e3, 4),
+            sig(r.wall_iqr_s * 1e3, 2),
+            r.repeats,
+            sig(r.ns_per_mode_step, 3),
+            sig(r.max_rel_err, 3),
+            sig(r.peak_rel_err, 3)
+        ));
+    }
+    md
+}
+
+/// Cheapest run (wall time) of a scheme reaching `target` peak error, if any.
+pub fn cheapest_reaching(rows: &[TimingRow], scheme: Scheme, target: f64) -> Option<&TimingRow> {
+    rows.iter()
+        .filter(|r| r.scheme == scheme && r.peak_rel_err <= target)
+        .min_by(|a, b| a.wall_s.total_cmp(&b.wall_s))
+}
+
+/// `report/TIMING.md`.
+pub fn timing_markdown(b: &BenchResults) -> String {
+    let mut md = String::from(
+        "# undex-daa timing report\n\nMachine-dependent: regenerated by `undex-daa bench` (release build, one thread; output sampled every 1 µs, or every step when Δt is longer). \
+        Errors are against the independent eigen-decomposition solution (`src/verification.rs`).\n\n## Table 5 workloads (144 modes, Δt = 0.1 µs)\n\n",
+    );
+    md.push_str(&rows_md(&b.table5));
+    md.push_str(&format!(
+        "\nRK4 is explicit and the stiffest modes (Greenspon added mass of mode (23,23): Df ≈ 1e10 1/s) make it unstable at 0.1 µs: \
+         it is timed over its first {RK4_UNSTABLE_STEPS} steps only, and its error is infinite. NSFD and exact use precomputed \
+         closed-form coefficients: no right-hand-side evaluation per step (RK4: 4).\n\n| workload | paper MATLAB [s] | paper LS-DYNA/USA [s] | ours, nsfd [s] | ratio paper MATLAB / ours |\n|---|---|---|---|---|\n"
+    ));
+    for w in &WORKLOADS {
+        if let Some(r) = b
+            .table5
+            .iter()
+            .find(|r| r.workload == w.name && r.scheme == Scheme::Nsfd)
+        {
+            md.push_str(&format!(
+                "| {} | {} | {} | {} | {} |\n",
+                w.name,
+                w.paper_analytical_s,
+                w.paper_lsdyna_s,
+                sig(r.wall_s, 3),
+                sig(w.paper_analytical_s / r.wall_s, 3)
+            ));
+        }
+    }
+    md.push_str("\n(The paper's times are for MATLAB on a Core i7-8550U; ours on this machine: context, not a like-for-like comparison.)\n\n## Work-precision (thick CFRP, 0.5 ms; output at every step, peaks refined by a parabola)\n\n");
+    md.push_str(&rows_md(&b.work_precision));
+    let target = 1e-9;
+    let ex = cheapest_reaching(&b.work_precision, Scheme::Exact, target);
+    let rk = cheapest_reaching(&b.work_precision, Scheme::Rk4, target);
+    let ns = cheapest_reaching(&b.work_precision, Scheme::Nsfd, target);
+    md.push_str(&format!(
+        "\n**Which scheme is fastest for a given accuracy.** NSFD is first order: halving Δt halves its error, and it reaches 1e-9 \
+         only at steps far below those measured ({}). The exact integrator is exact at any step, so its error is rounding and its \
+         cost is set by the output resolution alone. RK4 is fourth order but must take Δt ≲ 0.2 ns to be stable here.\n\n",
+        ns.map_or("none of the NSFD runs reaches it".into(), |r| format!("reached at Δt = {} s", sig(r.time_step_s, 2)))
+    ));
+    match (ex, rk) {
+        (Some(e), Some(r)) => md.push_str(&format!(
+            "Peak deflection to 1e-9: exact in {} ms (Δt = {} s), RK4 in {} ms (Δt = {} s): exact is {}× faster.\n",
+            sig(e.wall_s * 1e3, 3),
+            sig(e.time_step_s, 2),
+            sig(r.wall_s * 1e3, 3),
+            sig(r.time_step_s, 2),
+            sig(r.wall_s / e.wall_s, 3)
+        )),
+        _ => md.push_str("Peak deflection to 1e-9: not reached by both exact and RK4 in the runs measured.\n"),
+    }
+    md.push_str("\n![work-precision](timing_work_precision.svg)\n");
+    md
+}
+
+/// The work-precision figure (log10 axes).
+pub fn work_precision_svg(b: &BenchResults) -> String {
+    let series = |scheme: Scheme, f: fn(&TimingRow) -> f64| Series {
+        label: scheme.name().into(),
+        points: b
+            .work_precision
+            .iter()
+            .filter(|r| r.scheme == scheme && f(r).is_finite() && f(r) > 0.0)
+            .map(|r| ((r.wall_s * 1e3).log10(), f(r).log10()))
+            .collect(),
+        markers: true,
+    };
+    let panels = [
+        Panel {
+            title: "Work-precision: whole centre history".into(),
+            x_label: "log10 wall time [ms]".into(),
+            y_label: "log10 max rel. error [-]".into(),
+            series: vec![
+                series(Scheme::Nsfd, |r| r.max_rel_err),
+                series(Scheme::Exact, |r| r.max_rel_err),
+                series(Scheme::Rk4, |r| r.max_rel_err),
+            ],
+        },
+        Panel {
+            title: "Work-precision: peak deflection".into(),
+            x_label: "log10 wall time [ms]".into(),
+            y_label: "log10 peak rel. error [-]".into(),
+            series: vec![
+                series(Scheme::Nsfd, |r| r.peak_rel_err),
+                series(Scheme::Exact, |r| r.peak_rel_err),
+                series(Scheme::Rk4, |r| r.peak_rel_err),
+            ],
+        },
+    ];
+    crate::figure::render_svg(&panels, 2)
+}
