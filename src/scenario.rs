@@ -30,15 +30,24 @@ use std::path::{Path, PathBuf};
 /// Most modes per direction a plate may ask for (M ≤ 200, i.e. 40 000 modes): a memory and
 /// time bound — each mode holds a few dozen f64 of coefficients and state.
 pub const MAX_MODES_PER_DIRECTION: i64 = 200;
+/// Smallest short-side/long-side ratio accepted for a plate: Greenspon's aspect correction
+/// f(r) = 1.5r³ − 3.12r² + 2.6r + 0.0098 tends to 0.0098 as r → 0, i.e. almost no added mass for a
+/// long strip, where the strip's 2D added mass is in fact finite: the formula is not used beyond
+/// an aspect ratio of 20.
+pub const MIN_ASPECT_RATIO: f64 = 0.05;
 /// Most output rows `simulate` will produce (duration/time_step/output_every), a memory bound.
 pub const MAX_OUTPUT_ROWS: f64 = 2.0e7;
 
+// The file is read in two passes: first as a plain TOML table to find the `kind` of each tagged
+// section, then into the typed shell of exactly those kinds, so that every error (unknown key,
+// wrong type, missing key) is reported by the TOML parser with its line, column and key.
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawScenario {
+struct Shell<L, S> {
     fluid: Option<RawFluid>,
-    load: Option<RawLoad>,
-    structure: Option<RawStructure>,
+    load: Option<L>,
+    structure: Option<S>,
     solver: Option<RawSolver>,
 }
 
@@ -50,50 +59,78 @@ struct RawFluid {
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
-enum RawLoad {
-    Exponential { peak_pressure: f64, decay_time: f64 },
-    Step { peak_pressure: f64 },
-    Tnt { charge_mass: f64, standoff: f64 },
+#[serde(deny_unknown_fields)]
+struct ExponentialLoad {
+    #[allow(dead_code)]
+    kind: String,
+    peak_pressure: f64,
+    decay_time: f64,
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
-enum RawStructure {
-    Rigid {
-        areal_mass: f64,
-        areal_stiffness: f64,
-        added_mass: f64,
-    },
-    Plate {
-        length_x: f64,
-        length_y: f64,
-        density: f64,
-        modes: i64,
-        added_mass: String,
-        shear_correction: Option<f64>,
-        material: RawMaterial,
-    },
+#[serde(deny_unknown_fields)]
+struct StepLoad {
+    #[allow(dead_code)]
+    kind: String,
+    peak_pressure: f64,
 }
 
 #[derive(Debug, Deserialize)]
-#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
-enum RawMaterial {
-    Isotropic {
-        youngs_modulus: f64,
-        poisson_ratio: f64,
-        thickness: f64,
-    },
-    Laminate {
-        e1: f64,
-        e2: f64,
-        nu12: f64,
-        g12: f64,
-        g13: f64,
-        g23: f64,
-        ply_thickness: f64,
-        angles_deg: Vec<f64>,
-    },
+#[serde(deny_unknown_fields)]
+struct TntLoad {
+    #[allow(dead_code)]
+    kind: String,
+    charge_mass: f64,
+    standoff: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RigidSection {
+    #[allow(dead_code)]
+    kind: String,
+    areal_mass: f64,
+    areal_stiffness: f64,
+    added_mass: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlateSection<M> {
+    #[allow(dead_code)]
+    kind: String,
+    length_x: f64,
+    length_y: f64,
+    density: f64,
+    modes: i64,
+    added_mass: String,
+    shear_correction: Option<f64>,
+    material: M,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct IsotropicMaterial {
+    #[allow(dead_code)]
+    kind: String,
+    youngs_modulus: f64,
+    poisson_ratio: f64,
+    thickness: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LaminateMaterial {
+    #[allow(dead_code)]
+    kind: String,
+    e1: f64,
+    e2: f64,
+    nu12: f64,
+    g12: f64,
+    g13: f64,
+    g23: f64,
+    ply_thickness: f64,
+    angles_deg: Vec<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -104,6 +141,22 @@ struct RawSolver {
     duration: f64,
     cavitation: Option<bool>,
     output_every: Option<i64>,
+}
+
+/// A section that is absent from the file (its `Option` is always `None`).
+#[derive(Debug, Deserialize)]
+struct Absent {}
+
+trait LoadSection: serde::de::DeserializeOwned {
+    fn build(self, v: &Validator) -> Result<IncidentWave, InputError>;
+}
+
+trait StructureSection: serde::de::DeserializeOwned {
+    fn build(self, v: &Validator) -> Result<Structure, InputError>;
+}
+
+trait MaterialSection: serde::de::DeserializeOwned {
+    fn build(self, v: &Validator) -> Result<Laminate, InputError>;
 }
 
 /// The spring-supported rigid plate of Sec. 2.1.
@@ -216,29 +269,76 @@ impl Scenario {
     }
 
     pub fn parse(file: &Path, text: &str) -> Result<Scenario, InputError> {
-        let raw: RawScenario = toml::from_str(text).map_err(|e| InputError::Malformed {
+        let malformed = |e: toml::de::Error| InputError::Malformed {
             file: file.to_path_buf(),
-            message: e.to_string().trim_end().replace('\n', " "),
-        })?;
-        let v = Validator { file };
-        let fluid = match raw.fluid {
-            None => Fluid::SEA_WATER,
-            Some(f) => Fluid {
-                density_kg_per_m3: v.positive("fluid.density", f.density.unwrap_or(1025.0))?,
-                sound_speed_m_per_s: v
-                    .positive("fluid.sound_speed", f.sound_speed.unwrap_or(1500.0))?,
-            },
+            message: e.to_string().trim_end().to_string(),
         };
-        let load = raw.load.map(|l| parse_load(&v, l)).transpose()?;
-        let structure = raw.structure.map(|s| parse_structure(&v, s)).transpose()?;
-        let solver = raw.solver.map(|s| parse_solver(&v, s)).transpose()?;
-        Ok(Scenario {
-            file: file.to_path_buf(),
-            fluid,
-            load,
-            structure,
-            solver,
-        })
+        let table: toml::Table = toml::from_str(text).map_err(malformed)?;
+        let v = Validator { file };
+        let kind = |section: &[&str], allowed: &[&str]| -> Result<Option<String>, InputError> {
+            let mut node = &table;
+            for (i, key) in section.iter().enumerate() {
+                match node.get(*key) {
+                    None => return Ok(None),
+                    Some(toml::Value::Table(t)) => node = t,
+                    Some(other) if i + 1 == section.len() => {
+                        return Err(v.err(&section.join("."), other, "a table"));
+                    }
+                    Some(_) => return Ok(None),
+                }
+            }
+            let field = format!("{}.kind", section.join("."));
+            match node.get("kind") {
+                None => Err(InputError::Malformed {
+                    file: file.to_path_buf(),
+                    message: format!(
+                        "missing field `{field}`: expected one of {}",
+                        allowed.join(", ")
+                    ),
+                }),
+                Some(toml::Value::String(k)) if allowed.contains(&k.as_str()) => {
+                    Ok(Some(k.clone()))
+                }
+                Some(other) => Err(v.err(&field, other, &format!("one of {}", allowed.join(", ")))),
+            }
+        };
+        let load = kind(&["load"], &["exponential", "step", "tnt"])?;
+        let structure = kind(&["structure"], &["rigid", "plate"])?;
+        let material = if structure.as_deref() == Some("plate") {
+            kind(&["structure", "material"], &["isotropic", "laminate"])?
+        } else {
+            None
+        };
+        match load.as_deref() {
+            Some("exponential") => parse_structure_kind::<ExponentialLoad>(
+                file,
+                text,
+                &v,
+                structure.as_deref(),
+                material.as_deref(),
+            ),
+            Some("step") => parse_structure_kind::<StepLoad>(
+                file,
+                text,
+                &v,
+                structure.as_deref(),
+                material.as_deref(),
+            ),
+            Some("tnt") => parse_structure_kind::<TntLoad>(
+                file,
+                text,
+                &v,
+                structure.as_deref(),
+                material.as_deref(),
+            ),
+            _ => parse_structure_kind::<Absent>(
+                file,
+                text,
+                &v,
+                structure.as_deref(),
+                material.as_deref(),
+            ),
+        }
     }
 
     fn missing(&self, section: &str, purpose: &str) -> InputError {
@@ -290,161 +390,218 @@ impl Scenario {
     }
 }
 
-fn parse_load(v: &Validator, l: RawLoad) -> Result<IncidentWave, InputError> {
-    Ok(match l {
-        RawLoad::Exponential {
-            peak_pressure,
-            decay_time,
-        } => IncidentWave::Exponential {
-            peak_pressure_pa: v.positive("load.peak_pressure", peak_pressure)?,
-            decay_time_s: v.positive("load.decay_time", decay_time)?,
-        },
-        RawLoad::Step { peak_pressure } => IncidentWave::Step {
-            peak_pressure_pa: v.positive("load.peak_pressure", peak_pressure)?,
-        },
-        RawLoad::Tnt {
-            charge_mass,
-            standoff,
-        } => SimilitudeConstants::REID_1996.wave(
-            v.positive("load.charge_mass", charge_mass)?,
-            v.positive("load.standoff", standoff)?,
-        ),
-    })
-}
-
-fn parse_structure(v: &Validator, s: RawStructure) -> Result<Structure, InputError> {
-    match s {
-        RawStructure::Rigid {
-            areal_mass,
-            areal_stiffness,
-            added_mass,
-        } => Ok(Structure::Rigid(RigidPlate {
-            areal_mass_kg_per_m2: v.positive("structure.areal_mass", areal_mass)?,
-            areal_stiffness_n_per_m3: v
-                .non_negative("structure.areal_stiffness", areal_stiffness)?,
-            added_mass_kg_per_m2: v.positive("structure.added_mass", added_mass)?,
-        })),
-        RawStructure::Plate {
-            length_x,
-            length_y,
-            density,
-            modes,
-            added_mass,
-            shear_correction,
-            material,
-        } => {
-            let length_x_m = v.positive("structure.length_x", length_x)?;
-            let length_y_m = v.positive("structure.length_y", length_y)?;
-            let density_kg_per_m3 = v.positive("structure.density", density)?;
-            if !(1..=MAX_MODES_PER_DIRECTION).contains(&modes) {
-                return Err(v.err(
-                    "structure.modes",
-                    modes,
-                    &format!(
-                        "an integer from 1 to {MAX_MODES_PER_DIRECTION} (odd modes per direction)"
-                    ),
-                ));
-            }
-            let added_mass = match added_mass.as_str() {
-                "greenspon" => AddedMassModel::Greenspon,
-                "improved" => AddedMassModel::PAPER_IMPROVED,
-                other => {
-                    return Err(v.err(
-                        "structure.added_mass",
-                        other,
-                        "\"greenspon\" or \"improved\"",
-                    ));
-                }
-            };
-            let shear_correction = v.positive(
-                "structure.shear_correction",
-                shear_correction.unwrap_or(5.0 / 6.0),
-            )?;
-            if shear_correction > 1.0 {
-                return Err(v.err(
-                    "structure.shear_correction",
-                    shear_correction,
-                    "a factor in (0, 1]",
-                ));
-            }
-            let laminate = parse_material(v, material)?;
-            Ok(Structure::Plate {
-                plate: Plate {
-                    length_x_m,
-                    length_y_m,
-                    density_kg_per_m3,
-                    laminate,
-                    shear_correction,
-                },
-                modes_per_direction: modes as u32,
-                added_mass,
-            })
+fn parse_structure_kind<L: LoadSection>(
+    file: &Path,
+    text: &str,
+    v: &Validator,
+    structure: Option<&str>,
+    material: Option<&str>,
+) -> Result<Scenario, InputError> {
+    match (structure, material) {
+        (Some("rigid"), _) => parse_typed::<L, RigidSection>(file, text, v),
+        (Some("plate"), Some("isotropic")) => {
+            parse_typed::<L, PlateSection<IsotropicMaterial>>(file, text, v)
         }
+        (Some("plate"), _) => parse_typed::<L, PlateSection<LaminateMaterial>>(file, text, v),
+        _ => parse_typed::<L, Absent>(file, text, v),
     }
 }
 
-fn parse_material(v: &Validator, m: RawMaterial) -> Result<Laminate, InputError> {
-    match m {
-        RawMaterial::Isotropic {
-            youngs_modulus,
-            poisson_ratio,
-            thickness,
-        } => {
-            let e = v.positive("structure.material.youngs_modulus", youngs_modulus)?;
-            let nu = v.finite("structure.material.poisson_ratio", poisson_ratio)?;
-            if !(-1.0 < nu && nu < 0.5) {
-                return Err(v.err(
-                    "structure.material.poisson_ratio",
-                    nu,
-                    "a Poisson ratio in (-1, 0.5)",
-                ));
-            }
-            let h = v.positive("structure.material.thickness", thickness)?;
-            Ok(Laminate::isotropic(e, nu, h))
+fn parse_typed<L: LoadSection, S: StructureSection>(
+    file: &Path,
+    text: &str,
+    v: &Validator,
+) -> Result<Scenario, InputError> {
+    let raw: Shell<L, S> = toml::from_str(text).map_err(|e| InputError::Malformed {
+        file: file.to_path_buf(),
+        message: e.to_string().trim_end().to_string(),
+    })?;
+    let fluid = match raw.fluid {
+        None => Fluid::SEA_WATER,
+        Some(f) => Fluid {
+            density_kg_per_m3: v.positive("fluid.density", f.density.unwrap_or(1025.0))?,
+            sound_speed_m_per_s: v
+                .positive("fluid.sound_speed", f.sound_speed.unwrap_or(1500.0))?,
+        },
+    };
+    Ok(Scenario {
+        file: file.to_path_buf(),
+        fluid,
+        load: raw.load.map(|l| l.build(v)).transpose()?,
+        structure: raw.structure.map(|s| s.build(v)).transpose()?,
+        solver: raw.solver.map(|s| parse_solver(v, s)).transpose()?,
+    })
+}
+
+fn absent_error(v: &Validator, what: &str) -> InputError {
+    InputError::Malformed {
+        file: v.file.to_path_buf(),
+        message: format!("internal: section [{what}] parsed as absent"),
+    }
+}
+
+impl LoadSection for Absent {
+    fn build(self, v: &Validator) -> Result<IncidentWave, InputError> {
+        Err(absent_error(v, "load"))
+    }
+}
+
+impl StructureSection for Absent {
+    fn build(self, v: &Validator) -> Result<Structure, InputError> {
+        Err(absent_error(v, "structure"))
+    }
+}
+
+impl LoadSection for ExponentialLoad {
+    fn build(self, v: &Validator) -> Result<IncidentWave, InputError> {
+        Ok(IncidentWave::Exponential {
+            peak_pressure_pa: v.positive("load.peak_pressure", self.peak_pressure)?,
+            decay_time_s: v.positive("load.decay_time", self.decay_time)?,
+        })
+    }
+}
+
+impl LoadSection for StepLoad {
+    fn build(self, v: &Validator) -> Result<IncidentWave, InputError> {
+        Ok(IncidentWave::Step {
+            peak_pressure_pa: v.positive("load.peak_pressure", self.peak_pressure)?,
+        })
+    }
+}
+
+impl LoadSection for TntLoad {
+    fn build(self, v: &Validator) -> Result<IncidentWave, InputError> {
+        Ok(SimilitudeConstants::REID_1996.wave(
+            v.positive("load.charge_mass", self.charge_mass)?,
+            v.positive("load.standoff", self.standoff)?,
+        ))
+    }
+}
+
+impl StructureSection for RigidSection {
+    fn build(self, v: &Validator) -> Result<Structure, InputError> {
+        Ok(Structure::Rigid(RigidPlate {
+            areal_mass_kg_per_m2: v.positive("structure.areal_mass", self.areal_mass)?,
+            areal_stiffness_n_per_m3: v
+                .non_negative("structure.areal_stiffness", self.areal_stiffness)?,
+            added_mass_kg_per_m2: v.positive("structure.added_mass", self.added_mass)?,
+        }))
+    }
+}
+
+impl<M: MaterialSection> StructureSection for PlateSection<M> {
+    fn build(self, v: &Validator) -> Result<Structure, InputError> {
+        let length_x_m = v.positive("structure.length_x", self.length_x)?;
+        let length_y_m = v.positive("structure.length_y", self.length_y)?;
+        let density_kg_per_m3 = v.positive("structure.density", self.density)?;
+        let ratio = length_x_m.min(length_y_m) / length_x_m.max(length_y_m);
+        if ratio < MIN_ASPECT_RATIO {
+            return Err(v.err(
+                "structure.length_y",
+                length_y_m,
+                &format!(
+                    "an aspect ratio within 1:{} of length_x = {length_x_m} (short/long = {ratio:.4} is outside the range of Greenspon's aspect correction f(a/b), Eq. (26))",
+                    1.0 / MIN_ASPECT_RATIO
+                ),
+            ));
         }
-        RawMaterial::Laminate {
-            e1,
-            e2,
-            nu12,
-            g12,
-            g13,
-            g23,
-            ply_thickness,
-            angles_deg,
-        } => {
-            let lamina = Lamina {
-                e1_pa: v.positive("structure.material.e1", e1)?,
-                e2_pa: v.positive("structure.material.e2", e2)?,
-                nu12: v.finite("structure.material.nu12", nu12)?,
-                g12_pa: v.positive("structure.material.g12", g12)?,
-                g13_pa: v.positive("structure.material.g13", g13)?,
-                g23_pa: v.positive("structure.material.g23", g23)?,
-            };
-            // Positive-definite lamina compliance: |ν12| < √(E1/E2).
-            if lamina.nu12.abs() >= (lamina.e1_pa / lamina.e2_pa).sqrt() {
-                return Err(v.err(
-                    "structure.material.nu12",
-                    lamina.nu12,
-                    "|nu12| < sqrt(e1/e2) for a physical lamina",
-                ));
-            }
-            let ply = v.positive("structure.material.ply_thickness", ply_thickness)?;
-            if angles_deg.is_empty() {
-                return Err(v.err(
-                    "structure.material.angles_deg",
-                    "[]",
-                    "at least one ply angle",
-                ));
-            }
-            for (i, a) in angles_deg.iter().enumerate() {
-                v.finite(&format!("structure.material.angles_deg[{i}]"), *a)?;
-            }
-            Ok(Laminate {
-                lamina,
-                ply_thickness_m: ply,
-                angles_deg,
-            })
+        let modes = self.modes;
+        if !(1..=MAX_MODES_PER_DIRECTION).contains(&modes) {
+            return Err(v.err(
+                "structure.modes",
+                modes,
+                &format!(
+                    "an integer from 1 to {MAX_MODES_PER_DIRECTION} (odd modes per direction)"
+                ),
+            ));
         }
+        let added_mass = match self.added_mass.as_str() {
+            "greenspon" => AddedMassModel::Greenspon,
+            "improved" => AddedMassModel::PAPER_IMPROVED,
+            other => {
+                return Err(v.err(
+                    "structure.added_mass",
+                    other,
+                    "\"greenspon\" or \"improved\"",
+                ));
+            }
+        };
+        let shear_correction = v.positive(
+            "structure.shear_correction",
+            self.shear_correction.unwrap_or(5.0 / 6.0),
+        )?;
+        if shear_correction > 1.0 {
+            return Err(v.err(
+                "structure.shear_correction",
+                shear_correction,
+                "a factor in (0, 1]",
+            ));
+        }
+        let laminate = self.material.build(v)?;
+        Ok(Structure::Plate {
+            plate: Plate {
+                length_x_m,
+                length_y_m,
+                density_kg_per_m3,
+                laminate,
+                shear_correction,
+            },
+            modes_per_direction: modes as u32,
+            added_mass,
+        })
+    }
+}
+
+impl MaterialSection for IsotropicMaterial {
+    fn build(self, v: &Validator) -> Result<Laminate, InputError> {
+        let e = v.positive("structure.material.youngs_modulus", self.youngs_modulus)?;
+        let nu = v.finite("structure.material.poisson_ratio", self.poisson_ratio)?;
+        if !(-1.0 < nu && nu < 0.5) {
+            return Err(v.err(
+                "structure.material.poisson_ratio",
+                nu,
+                "a Poisson ratio in (-1, 0.5)",
+            ));
+        }
+        let h = v.positive("structure.material.thickness", self.thickness)?;
+        Ok(Laminate::isotropic(e, nu, h))
+    }
+}
+
+impl MaterialSection for LaminateMaterial {
+    fn build(self, v: &Validator) -> Result<Laminate, InputError> {
+        let lamina = Lamina {
+            e1_pa: v.positive("structure.material.e1", self.e1)?,
+            e2_pa: v.positive("structure.material.e2", self.e2)?,
+            nu12: v.finite("structure.material.nu12", self.nu12)?,
+            g12_pa: v.positive("structure.material.g12", self.g12)?,
+            g13_pa: v.positive("structure.material.g13", self.g13)?,
+            g23_pa: v.positive("structure.material.g23", self.g23)?,
+        };
+        // Positive-definite lamina compliance: |ν12| < √(E1/E2).
+        if lamina.nu12.abs() >= (lamina.e1_pa / lamina.e2_pa).sqrt() {
+            return Err(v.err(
+                "structure.material.nu12",
+                lamina.nu12,
+                "|nu12| < sqrt(e1/e2) for a physical lamina",
+            ));
+        }
+        let ply = v.positive("structure.material.ply_thickness", self.ply_thickness)?;
+        if self.angles_deg.is_empty() {
+            return Err(v.err(
+                "structure.material.angles_deg",
+                "[]",
+                "at least one ply angle",
+            ));
+        }
+        for (i, a) in self.angles_deg.iter().enumerate() {
+            v.finite(&format!("structure.material.angles_deg[{i}]"), *a)?;
+        }
+        Ok(Laminate {
+            lamina,
+            ply_thickness_m: ply,
+            angles_deg: self.angles_deg,
+        })
     }
 }
 

@@ -58,6 +58,24 @@ pub fn write_atomic(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<(), Harn
         .to_string_lossy()
         .to_string();
     fs::create_dir_all(&parent).map_err(|e| write_error(&parent, e))?;
+    // Leftovers of interrupted runs (their process is gone) are removed first.
+    if let Ok(entries) = fs::read_dir(&parent) {
+        for entry in entries.flatten() {
+            let n = entry.file_name().to_string_lossy().to_string();
+            let leftover = n
+                .strip_prefix(&format!(".{name}.tmp-"))
+                .or_else(|| n.strip_prefix(&format!(".{name}.old-")));
+            // A folder of a process still running (another `validate`) is left alone.
+            let running = leftover
+                .and_then(|pid| pid.parse::<u32>().ok())
+                .is_some_and(|pid| {
+                    pid != std::process::id() && Path::new(&format!("/proc/{pid}")).exists()
+                });
+            if leftover.is_some() && !running {
+                let _ = fs::remove_dir_all(entry.path());
+            }
+        }
+    }
     let staging = parent.join(format!(".{name}.tmp-{}", std::process::id()));
     let retired = parent.join(format!(".{name}.old-{}", std::process::id()));
     if staging.exists() {
@@ -70,6 +88,13 @@ pub fn write_atomic(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<(), Harn
             fs::create_dir_all(p).map_err(|e| write_error(p, e))?;
         }
         fs::write(&path, bytes).map_err(|e| write_error(&path, e))?;
+    }
+    // Test hook: pause before the swap so a test can kill the process mid-write.
+    if let Some(ms) = std::env::var("UNDEX_DAA_TEST_PAUSE_BEFORE_RENAME_MS")
+        .ok()
+        .and_then(|v| v.parse::<u64>().ok())
+    {
+        std::thread::sleep(std::time::Duration::from_millis(ms));
     }
     if dir.is_dir() {
         // Carry over what validate does not own.
