@@ -139,3 +139,90 @@ fn validate_keeps_files_it_does_not_own() {
         "old"
     );
 }
+
+#[test]
+fn interrupted_validate_leaves_the_previous_report_intact() {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("report");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    std::fs::write(out_dir.join("VALIDATION.md"), "previous report").unwrap();
+    std::fs::write(out_dir.join("checks.csv"), "previous checks").unwrap();
+    // The test hook pauses after the new report is staged and before the swap; kill it there.
+    let mut child = bin()
+        .arg("validate")
+        .arg("--out")
+        .arg(&out_dir)
+        .env("UNDEX_DAA_TEST_PAUSE_BEFORE_RENAME_MS", "30000")
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let staging = dir.path().join(format!(".report.tmp-{}", child.id()));
+    let start = std::time::Instant::now();
+    while !staging.join("checks.csv").exists() {
+        assert!(
+            start.elapsed().as_secs() < 60,
+            "validate never staged its report"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("VALIDATION.md")).unwrap(),
+        "previous report"
+    );
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("checks.csv")).unwrap(),
+        "previous checks"
+    );
+    // The next run cleans the leftover staging folder and writes the report.
+    let out = bin()
+        .arg("validate")
+        .arg("--out")
+        .arg(&out_dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(!staging.exists(), "leftover staging folder removed");
+    assert!(
+        std::fs::read_to_string(out_dir.join("VALIDATION.md"))
+            .unwrap()
+            .starts_with("# undex-daa validation report")
+    );
+}
+
+#[test]
+fn every_golden_snapshot_belongs_to_a_case_and_every_case_has_one() {
+    let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join("golden");
+    let mut snaps: Vec<String> = std::fs::read_dir(&golden)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .filter(|n| n.ends_with(".snap"))
+        .map(|n| n.trim_end_matches(".snap").to_string())
+        .collect();
+    snaps.sort();
+    let mut cases: Vec<String> = undex_daa::cases::registry()
+        .iter()
+        .map(|c| c.name.to_string())
+        .collect();
+    cases.sort();
+    let unreferenced: Vec<&String> = snaps.iter().filter(|s| !cases.contains(s)).collect();
+    assert!(
+        unreferenced.is_empty(),
+        "unreferenced snapshots in golden/: {unreferenced:?}"
+    );
+    let missing: Vec<&String> = cases.iter().filter(|c| !snaps.contains(c)).collect();
+    assert!(
+        missing.is_empty(),
+        "cases without a golden snapshot: {missing:?}"
+    );
+    for case in &cases {
+        assert!(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("tests")
+                .join(format!("{case}.rs"))
+                .is_file(),
+            "no tests/{case}.rs"
+        );
+    }
+}
