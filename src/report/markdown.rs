@@ -44,6 +44,20 @@ pub fn render(outputs: &[CaseOutput]) -> String {
             count(o, Status::UnexpectedPass)
         ));
     }
+    md.push_str("\n**Readings the paper's own numbers support** (each gated; see the case's *Interpretations*):\n\n");
+    for o in outputs {
+        for i in &o.interpretations {
+            let r = &i.readings[i.supported()];
+            md.push_str(&format!(
+                "- {} ({}): {} — RMS error {} over {}\n",
+                i.question,
+                o.name,
+                r.label,
+                percent(r.rms_rel_error),
+                i.evidence
+            ));
+        }
+    }
     md.push_str("\n## Where we differ from the paper, and why\n\n");
     let mut any = false;
     for o in outputs {
@@ -54,7 +68,7 @@ pub fn render(outputs: &[CaseOutput]) -> String {
                 Expected::Pass => "not declared: review this check".into(),
             };
             md.push_str(&format!(
-                "- **{}** / {} — ours {} vs paper {} {} ({}): {}\n",
+                "- **{}** / {} — ours {} vs reference {} {} ({}): {}\n",
                 o.name,
                 r.check.name,
                 sig(r.check.computed, 4),
@@ -122,7 +136,7 @@ pub fn render(outputs: &[CaseOutput]) -> String {
                 f.caption
             ));
         }
-        md.push_str("\n### Checks\n\n| Check | Paper | Ours | Difference | Tolerance | Verdict | Source | Tolerance reason |\n|---|---|---|---|---|---|---|---|\n");
+        md.push_str("\n### Checks\n\n| Check | Reference | Ours | Difference | Tolerance | Verdict | Source | Tolerance reason |\n|---|---|---|---|---|---|---|---|\n");
         for r in &o.checks {
             let c = &r.check;
             md.push_str(&format!(
