@@ -48,6 +48,26 @@ impl Interpretation {
     }
 }
 
+impl Interpretation {
+    /// The check that gates the model on this interpretation: the gated reading's error must be
+    /// the smallest of all readings (the evidence must support the library default).
+    pub fn gate(&self, checks: &mut crate::compare::CheckList, name: &str) {
+        checks.push(
+            name,
+            format!("RMS relative error over {}", self.evidence),
+            self.readings[self.gated].rms_rel_error,
+            self.readings[self.supported()].rms_rel_error,
+            "1",
+            crate::compare::Relation::AtMost,
+            crate::compare::Tolerance::absolute(
+                0.0,
+                "the gated reading must have the smallest error of all readings",
+            ),
+            crate::compare::Expected::Pass,
+        );
+    }
+}
+
 /// An SVG figure of a case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Figure {

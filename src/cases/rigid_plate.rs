@@ -102,19 +102,7 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         readings,
         gated: 0,
     };
-    checks.push(
-        "spring reading gated is the best supported",
-        "relative error of the DAA1 cavitation cut-off time against \"about 1.4 ms\", Sec. 3.1",
-        interpretation.readings[0].rms_rel_error,
-        interpretation.readings[interpretation.supported()].rms_rel_error,
-        "1",
-        Relation::AtMost,
-        Tolerance::absolute(
-            0.0,
-            "the gated reading must have the smallest error of all readings",
-        ),
-        Expected::Pass,
-    );
+    interpretation.gate(&mut checks, "spring reading gated is the best supported");
 
     let k = spring_readings()[0].1;
     let sys = system(k);

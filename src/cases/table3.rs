@@ -305,19 +305,9 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
 
     let interpretations = interpretations(&rows)?;
     for i in &interpretations {
-        let best = i.readings[i.supported()].rms_rel_error;
-        checks.push(
-            format!("reading gated for {} is the best supported", i.question),
-            format!("RMS relative error over {}", i.evidence),
-            i.readings[i.gated].rms_rel_error,
-            best,
-            "1",
-            Relation::AtMost,
-            Tolerance::absolute(
-                0.0,
-                "the gated reading must have the smallest RMS error of all readings",
-            ),
-            Expected::Pass,
+        i.gate(
+            &mut checks,
+            &format!("reading gated for {} is the best supported", i.question),
         );
     }
 

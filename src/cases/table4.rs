@@ -154,19 +154,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         readings,
         gated: 0,
     };
-    checks.push(
-        "similitude set gated is the best supported",
-        "RMS relative error over the printed P0 and τ of Table 4",
-        interpretation.readings[0].rms_rel_error,
-        interpretation.readings[interpretation.supported()].rms_rel_error,
-        "1",
-        Relation::AtMost,
-        Tolerance::absolute(
-            0.0,
-            "the gated set must have the smallest RMS error of all sets",
-        ),
-        Expected::Pass,
-    );
+    interpretation.gate(&mut checks, "similitude set gated is the best supported");
 
     let k = SimilitudeConstants::REID_1996;
     let mut md = String::from(
