@@ -52,6 +52,14 @@ impl IncidentWave {
         }
     }
 
+    /// dPi/dt [Pa/s] at the instant where Pi = `pressure_pa` (saves the second exponential).
+    pub fn rate_at_pressure(&self, pressure_pa: f64) -> f64 {
+        match *self {
+            IncidentWave::Exponential { decay_time_s, .. } => -pressure_pa / decay_time_s,
+            IncidentWave::Step { .. } => 0.0,
+        }
+    }
+
     /// Exponential rate s of Pi(t) = P0·exp(s·t): −1/τ, or 0 for the step.
     pub fn exponent_per_s(&self) -> f64 {
         match *self {

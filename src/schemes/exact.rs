@@ -45,6 +45,13 @@ pub fn augmented_matrix(
     )
 }
 
+/// Entries of e^{MΔt} below 1e-150 in magnitude (decayed stiff modes; the physical entries of
+/// these SI systems lie within 1e-25..1e25) are set to 0: their contribution is far below
+/// rounding, and it keeps subnormal numbers (slow on most CPUs) out of the step loop.
+fn flush_negligible(x: f64) -> f64 {
+    if x.abs() < 1e-150 { 0.0 } else { x }
+}
+
 #[derive(Debug, Clone)]
 pub struct Exact {
     /// The 3×4 block of e^{MΔt} (the q row is the scalar e^{sΔt}, not stored), one vector per
@@ -66,7 +73,7 @@ impl Exact {
                 .exp();
             for r in 0..3 {
                 for c in 0..4 {
-                    phi[4 * r + c].push(e[(r, c)]);
+                    phi[4 * r + c].push(flush_negligible(e[(r, c)]));
                 }
             }
         }

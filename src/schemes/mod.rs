@@ -45,9 +45,10 @@ pub struct Incident {
 
 impl Incident {
     pub fn at(system: &ModalSystem, t_s: f64) -> Incident {
+        let pressure_pa = system.wave.pressure_pa(t_s);
         Incident {
-            pressure_pa: system.wave.pressure_pa(t_s),
-            rate_pa_per_s: system.wave.pressure_rate_pa_per_s(t_s),
+            pressure_pa,
+            rate_pa_per_s: system.wave.rate_at_pressure(pressure_pa),
         }
     }
 }

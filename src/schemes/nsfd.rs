@@ -20,48 +20,67 @@
 use super::{Incident, ModalStates, one_minus_exp_over, sinc};
 use crate::daa1::ModalSystem;
 
-/// Precomputed per-mode NSFD coefficients and the lagged acceleration V̇^i.
+/// A decay factor below 1e-30 contributes less than 1e-14 of a rounding error per step: it is
+/// set to 0, which also keeps subnormal numbers (slow on most CPUs) out of the step loop.
+pub(crate) fn flush_negligible(x: f64) -> f64 {
+    if x.abs() < 1e-30 { 0.0 } else { x }
+}
+
+/// Precomputed per-mode NSFD coefficients and the lagged acceleration V̇^i. Products of
+/// constants are folded once here (e.g. ω²·sin(ωΔt)/ω, (1 − e^{−DfΔt})/Df·ρc), so the step is
+/// the printed update with fewer multiplications.
 #[derive(Debug, Clone)]
 pub struct Nsfd {
-    dt_s: f64,
     cos: Vec<f64>,
     sin_over_omega: Vec<f64>,
     one_minus_cos_over_omega_sq: Vec<f64>,
+    omega_sin: Vec<f64>,
     omega_sq: Vec<f64>,
-    load: Vec<f64>,
+    load_over_mass: Vec<f64>,
     decay: Vec<f64>,
-    decay_gain: Vec<f64>,
+    gain_impedance: Vec<f64>,
+    gain_load: Vec<f64>,
     accel_lagged: Vec<f64>,
+    inv_mass: f64,
 }
 
 impl Nsfd {
     pub fn new(system: &ModalSystem, dt_s: f64) -> Nsfd {
         let ms = system.areal_mass_kg_per_m2;
         let p0 = system.wave.peak_pressure_pa();
+        let rho_c = system.fluid.impedance_pa_s_per_m();
+        let n = system.modes.len();
         let mut s = Nsfd {
-            dt_s,
-            cos: Vec::new(),
-            sin_over_omega: Vec::new(),
-            one_minus_cos_over_omega_sq: Vec::new(),
-            omega_sq: Vec::new(),
-            load: Vec::new(),
-            decay: Vec::new(),
-            decay_gain: Vec::new(),
-            accel_lagged: Vec::new(),
+            cos: Vec::with_capacity(n),
+            sin_over_omega: Vec::with_capacity(n),
+            one_minus_cos_over_omega_sq: Vec::with_capacity(n),
+            omega_sin: Vec::with_capacity(n),
+            omega_sq: Vec::with_capacity(n),
+            load_over_mass: Vec::with_capacity(n),
+            decay: Vec::with_capacity(n),
+            gain_impedance: Vec::with_capacity(n),
+            gain_load: Vec::with_capacity(n),
+            accel_lagged: Vec::with_capacity(n),
+            inv_mass: 1.0 / ms,
         };
         for m in &system.modes {
             let omega = m.omega_sq_per_s2.sqrt();
             let x = omega * dt_s;
+            let sin_over_omega = dt_s * sinc(x);
             s.cos.push(x.cos());
-            s.sin_over_omega.push(dt_s * sinc(x));
+            s.sin_over_omega.push(sin_over_omega);
             // (1 − cos x)/ω² = (Δt²/2)·sinc²(x/2), accurate for small x.
             s.one_minus_cos_over_omega_sq
                 .push(0.5 * dt_s * dt_s * sinc(x / 2.0).powi(2));
+            // ω sin(ωΔt) = ω²·sin(ωΔt)/ω
+            s.omega_sin.push(m.omega_sq_per_s2 * sin_over_omega);
             s.omega_sq.push(m.omega_sq_per_s2);
-            s.load.push(m.load_coefficient);
+            s.load_over_mass.push(m.load_coefficient / ms);
             let y = m.decay_rate_per_s * dt_s;
-            s.decay.push((-y).exp());
-            s.decay_gain.push(dt_s * one_minus_exp_over(y));
+            let gain = dt_s * one_minus_exp_over(y); // (1 − e^{−DfΔt})/Df
+            s.decay.push(flush_negligible((-y).exp()));
+            s.gain_impedance.push(gain * rho_c);
+            s.gain_load.push(gain * m.load_coefficient);
             // Initial condition V̇(0) = 2c·P0/ms.
             s.accel_lagged.push(2.0 * m.load_coefficient * p0 / ms);
         }
@@ -70,36 +89,31 @@ impl Nsfd {
 
     pub fn step(&mut self, system: &ModalSystem, st: &mut ModalStates, t_n_s: f64) {
         let inc = Incident::at(system, t_n_s);
-        let inv_ms = 1.0 / system.areal_mass_kg_per_m2;
-        let rho_c = system.fluid.impedance_pa_s_per_m();
-        let _ = self.dt_s;
-        let (pi, dpi) = (inc.pressure_pa, inc.rate_pa_per_s);
-        // Zipped slices: no bounds checks, so the loop vectorizes across modes.
-        let coefficients = self
-            .cos
-            .iter()
-            .zip(&self.sin_over_omega)
-            .zip(&self.one_minus_cos_over_omega_sq)
-            .zip(&self.omega_sq)
-            .zip(&self.load)
-            .zip(&self.decay)
-            .zip(&self.decay_gain);
-        let state = st
-            .w_m
-            .iter_mut()
-            .zip(st.v_m_per_s.iter_mut())
-            .zip(st.p_pa.iter_mut())
-            .zip(self.accel_lagged.iter_mut());
-        for (((((((cos, so), omc), w2), c), e), gain), (((w, v), p), a_lag)) in
-            coefficients.zip(state)
-        {
-            let (w0, v0, p0) = (*w, *v, *p);
-            let g = (c * pi + p0) * inv_ms;
-            *w = w0 * cos + v0 * so + g * omc;
-            *v = -w0 * w2 * so + v0 * cos + g * so;
-            let accel_next = -w2 * w0 + g;
-            *p = p0 * e + gain * (-rho_c * *a_lag + c * dpi);
-            *a_lag = accel_next;
+        let (pi, dpi, inv_ms) = (inc.pressure_pa, inc.rate_pa_per_s, self.inv_mass);
+        let n = self.cos.len();
+        // Equal-length slices: the bounds checks vanish and the loop vectorizes across modes.
+        let (cos, so, omc, osin) = (
+            &self.cos[..n],
+            &self.sin_over_omega[..n],
+            &self.one_minus_cos_over_omega_sq[..n],
+            &self.omega_sin[..n],
+        );
+        let (w2, c_ms, e) = (
+            &self.omega_sq[..n],
+            &self.load_over_mass[..n],
+            &self.decay[..n],
+        );
+        let (g_rc, g_c) = (&self.gain_impedance[..n], &self.gain_load[..n]);
+        let a_lag = &mut self.accel_lagged[..n];
+        let (w, v, p) = (&mut st.w_m[..n], &mut st.v_m_per_s[..n], &mut st.p_pa[..n]);
+        for k in 0..n {
+            let (w0, v0, p0) = (w[k], v[k], p[k]);
+            let g = c_ms[k] * pi + p0 * inv_ms; // g^i = (c·Pi^i + p^i)/ms
+            w[k] = w0 * cos[k] + v0 * so[k] + g * omc[k]; // (25a)
+            v[k] = v0 * cos[k] - w0 * osin[k] + g * so[k]; // (25b)
+            let accel_next = g - w2[k] * w0; // (25c)
+            p[k] = p0 * e[k] - g_rc[k] * a_lag[k] + g_c[k] * dpi; // (25d) with V̇^i
+            a_lag[k] = accel_next;
         }
     }
 }
