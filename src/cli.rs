@@ -84,9 +84,47 @@ fn store(reference: Option<PathBuf>) -> ReferenceStore {
     reference.map_or_else(ReferenceStore::bundled, ReferenceStore::new)
 }
 
-/// Run every registered case.
+/// Run every registered case, independent cases in parallel on the available cores; the
+/// `timing` case runs alone afterwards so its step-cost comparison is not disturbed. Outputs are
+/// in registry order whatever the scheduling.
 pub fn run_all(store: &ReferenceStore) -> Result<Vec<CaseOutput>, HarnessError> {
-    cases::registry().iter().map(|c| (c.run)(store)).collect()
+    let registry = cases::registry();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let parallel: Vec<usize> = (0..registry.len())
+        .filter(|&i| registry[i].name != cases::timing::NAME)
+        .collect();
+    let mut results: Vec<Option<Result<CaseOutput, HarnessError>>> =
+        (0..registry.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads.min(parallel.len()).max(1))
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut done = Vec::new();
+                    loop {
+                        let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(&i) = parallel.get(k) else { break };
+                        done.push((i, (registry[i].run)(store)));
+                    }
+                    done
+                })
+            })
+            .collect();
+        for w in workers {
+            for (i, r) in w.join().expect("a case panicked") {
+                results[i] = Some(r);
+            }
+        }
+    });
+    for (i, case) in registry.iter().enumerate() {
+        if results[i].is_none() {
+            results[i] = Some((case.run)(store));
+        }
+    }
+    results
+        .into_iter()
+        .map(|r| r.expect("every case ran"))
+        .collect()
 }
 
 fn all_as_expected(outputs: &[CaseOutput]) -> bool {
@@ -155,6 +193,20 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             let s = Scenario::load(&scenario)?;
             let (wave, structure, solver) = s.simulation()?;
             let system = crate::simulate::system_for(s.fluid, wave, structure);
+            // The paper's step rule, Sec. 2.1, for this case (on stderr: stdout is the CSV).
+            let rule = system.paper_step_rule_s();
+            eprintln!(
+                "{}: {} modes; time_step = {} s; the paper's rule Δt ≤ π/(200ω) = {} s for the fundamental mode{}",
+                scenario.display(),
+                system.modes.len(),
+                sig(solver.time_step_s, 4),
+                sig(rule, 4),
+                if solver.time_step_s <= rule {
+                    ""
+                } else {
+                    " (this time step exceeds it)"
+                }
+            );
             let history = crate::simulate::simulate(&system, &solver, &[])
                 .map_err(|e| anyhow::anyhow!("{}: {e}", scenario.display()))?;
             let csv = crate::simulate::to_csv(&history);

@@ -80,6 +80,32 @@ pub fn render_svg(panels: &[Panel], columns: usize) -> String {
     svg
 }
 
+/// The upper or lower corner whose region (40 % of the width, 30 % of the height) holds the
+/// fewest data points, so the legend hides as little as possible.
+fn legend_corner(points: &[(f64, f64)], xs: (f64, f64), ys: (f64, f64)) -> SeriesLabelPosition {
+    let fx = |x: f64| (x - xs.0) / (xs.1 - xs.0);
+    let fy = |y: f64| (y - ys.0) / (ys.1 - ys.0);
+    let count = |right: bool, upper: bool| {
+        points
+            .iter()
+            .filter(|(x, y)| {
+                let (u, v) = (fx(*x), fy(*y));
+                (if right { u > 0.6 } else { u < 0.4 }) && (if upper { v > 0.7 } else { v < 0.3 })
+            })
+            .count()
+    };
+    let corners = [
+        (count(true, true), SeriesLabelPosition::UpperRight),
+        (count(false, true), SeriesLabelPosition::UpperLeft),
+        (count(true, false), SeriesLabelPosition::LowerRight),
+        (count(false, false), SeriesLabelPosition::LowerLeft),
+    ];
+    corners
+        .into_iter()
+        .min_by_key(|c| c.0)
+        .map_or(SeriesLabelPosition::UpperRight, |c| c.1)
+}
+
 /// A decimated series: label, points, markers.
 type Drawn = (String, Vec<(f64, f64)>, bool);
 
@@ -108,6 +134,7 @@ fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend, plotters::coord::Shi
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .expect("mesh");
+    let series_points: Vec<(f64, f64)> = series.iter().flat_map(|s| s.1.iter().copied()).collect();
     for (k, (label, points, markers)) in series.into_iter().enumerate() {
         let color = PALETTE[k % PALETTE.len()];
         let style = ShapeStyle::from(&color).stroke_width(2);
@@ -127,7 +154,7 @@ fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend, plotters::coord::Shi
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(&series_points, xs, ys))
         .label_font(("sans-serif", 12))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.4))

@@ -311,6 +311,14 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         checks: checks.records,
         sections: vec![
             ("Results".into(), summary),
+            (
+                "Model-vs-model curve metrics".into(),
+                support::metrics_table(&[
+                    ("displacement: exact → NSFD (Δt = 0.1 µs), no cavitation", &history_curve(&exact, |s| s.w_m), &history_curve(&nsfd, |s| s.w_m)),
+                    ("displacement: DAA1 without → with cavitation", &history_curve(&nsfd, |s| s.w_m), &history_curve(&nsfd_cav, |s| s.w_m)),
+                    ("velocity: DAA1 with cavitation → Taylor", &daa1_v, &taylor_v),
+                ]),
+            ),
             ("LS-DYNA/USA curves (validation)".into(), slot_table),
         ],
         interpretations: vec![interpretation],

@@ -309,6 +309,14 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         checks: checks.records,
         sections: vec![
             ("Results".into(), summary),
+            (
+                "Model-vs-model curve metrics".into(),
+                support::metrics_table(&[
+                    ("deflection: exact → NSFD (Δt = 0.1 µs)", &history_curve(&exact, |s| s.w_m), &daa1_w),
+                    ("deflection: DAA1 → Taylor 1D rigid", &daa1_w, &history_curve(&taylor1d, |s| s.w_m)),
+                    ("deflection: DAA1 → Taylor 2D", &daa1_w, &history_curve(&taylor2d, |s| s.w_m)),
+                ]),
+            ),
             ("Sensitivity to the number of modes (Fig. 7)".into(), md),
             ("LS-DYNA/USA curves (validation)".into(), slot_table),
         ],

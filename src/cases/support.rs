@@ -417,3 +417,25 @@ pub fn parting_check(
     );
     times[1]
 }
+
+/// A Markdown table of Sprague–Geers and Russell metrics for model-vs-model comparisons:
+/// (label, reference curve, compared curve).
+pub fn metrics_table(rows: &[(&str, &Curve, &Curve)]) -> String {
+    let mut md = String::from(
+        "| Comparison (reference → compared) | S&G M | S&G P | S&G C | Russell RM | RP | RC |\n|---|---|---|---|---|---|---|\n",
+    );
+    for (label, reference, compared) in rows {
+        let m = metrics(reference, compared);
+        md.push_str(&format!(
+            "| {label} | {} | {} | {} | {} | {} | {} |\n",
+            sig(m.sg_magnitude, 3),
+            sig(m.sg_phase, 3),
+            sig(m.sg_comprehensive, 3),
+            sig(m.russell_magnitude, 3),
+            sig(m.russell_phase, 3),
+            sig(m.russell_comprehensive, 3)
+        ));
+    }
+    md.push_str("\nCommon time base: the reference curve's samples; the compared curve linearly interpolated (`src/curves.rs`).\n");
+    md
+}
