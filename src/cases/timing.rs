@@ -19,23 +19,32 @@ use std::time::Instant;
 pub const NAME: &str = "timing";
 pub const TITLE: &str = "Table 5 and Sec. 2.1: NSFD against RK4 (machine-independent conclusions)";
 
-/// Median wall time of `steps` steps of a scheme from the initial state.
-fn step_cost(scheme: Scheme, steps: u32, repeats: usize) -> f64 {
+/// Wall time of `steps` steps of a scheme from the initial state.
+fn step_cost(scheme: Scheme, steps: u32) -> f64 {
     let sys = system(&WORKLOADS[1]);
-    let mut walls: Vec<f64> = (0..repeats)
-        .map(|_| {
-            let mut stepper = Stepper::new(scheme, &sys, 1e-7);
-            let mut st = ModalStates::initial(&sys);
-            let t0 = Instant::now();
-            for n in 0..steps {
-                stepper.step(&sys, &mut st, n as f64 * 1e-7);
-            }
-            std::hint::black_box(&st);
-            t0.elapsed().as_secs_f64()
-        })
-        .collect();
-    walls.sort_by(f64::total_cmp);
-    walls[walls.len() / 2]
+    let mut stepper = Stepper::new(scheme, &sys, 1e-7);
+    let mut st = ModalStates::initial(&sys);
+    let t0 = Instant::now();
+    for n in 0..steps {
+        stepper.step(&sys, &mut st, n as f64 * 1e-7);
+    }
+    std::hint::black_box(&st);
+    t0.elapsed().as_secs_f64()
+}
+
+/// Medians of `repeats` interleaved timings of NSFD and RK4 (interleaving cancels drifts in
+/// machine load between the two).
+fn step_costs(steps: u32, repeats: usize) -> (f64, f64) {
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for _ in 0..repeats {
+        a.push(step_cost(Scheme::Nsfd, steps));
+        b.push(step_cost(Scheme::Rk4, steps));
+    }
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    (median(a), median(b))
 }
 
 pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
@@ -106,7 +115,7 @@ pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let cheaper = "an NSFD step costs less than an RK4 step (1 = yes)";
     checks.push(
         cheaper,
-        "Sec. 2.1: \"the present scheme does not require additional function evaluations, thus saving more computation time\"; median of 5 timings of 2000 steps, 144 modes (timings in TIMING.md)",
+        "Sec. 2.1: \"the present scheme does not require additional function evaluations, thus saving more computation time\"; medians of 5 interleaved timings of 2000 steps, 144 modes (timings in TIMING.md)",
         if c_nsfd < c_rk4 { 1.0 } else { 0.0 },
         1.0,
         "1",
