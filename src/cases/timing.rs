@@ -106,12 +106,9 @@ pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             cause: "the stiffest modes have Df = ρw·cw/Mf ≈ 1e10 1/s with Greenspon's added mass ∝ 1/(m²n²): explicit RK4 needs Δt ≲ 0.2 ns and blows up at 0.1 µs".into(),
         },
     );
-    // Step cost: median of 5 repeats of 2000 steps; the verdict is a 0/1 so checks.csv stays
-    // machine-independent.
-    let (c_nsfd, c_rk4) = (
-        step_cost(Scheme::Nsfd, 2000, 5),
-        step_cost(Scheme::Rk4, 2000, 5),
-    );
+    // Step cost: medians of 5 interleaved repeats of 2000 steps; the verdict is a 0/1 so
+    // checks.csv stays machine-independent.
+    let (c_nsfd, c_rk4) = step_costs(2000, 5);
     let cheaper = "an NSFD step costs less than an RK4 step (1 = yes)";
     checks.push(
         cheaper,
