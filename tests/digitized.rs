@@ -155,3 +155,70 @@ fn non_monotonic_time_is_an_error_naming_line_and_value() {
     let err = run(&store).unwrap_err().to_string();
     assert!(err.contains(":4: column `t_ms`: value `0.5`"), "{err}");
 }
+
+#[test]
+fn digitized_sweep_points_are_checked_point_by_point() {
+    // Fig. 8(a): the thin-plate sweep. Synthetic points: w_max/h of our own linear sweep,
+    // 0.2 per 20 kPa (ours is ≈ 0.1 per 10 kPa), written by the test; then one point 40 % off.
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path().join("reference");
+    copy_dir(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"),
+        &root,
+    );
+    let cal = CALIBRATION
+        .replace("t_ms", "p0_kpa")
+        .replace("w_center_mm", "w_over_h")
+        .replace("y_unit_to_si = 1e-3", "y_unit_to_si = 1.0")
+        .replace("x_unit_to_si = 1e-3", "x_unit_to_si = 1e3")
+        .replace("x_axis_max = 2.0", "x_axis_max = 100.0")
+        .replace("Fig. 5(a)", "Fig. 8(a)");
+    std::fs::write(root.join("digitized/fig8a_lsdyna.toml"), &cal).unwrap();
+    let store = ReferenceStore::new(&root);
+    let run = |store: &ReferenceStore| (cases::find("step_sweep").unwrap().run)(store).unwrap();
+    let bundled = run(&ReferenceStore::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/reference"
+    )));
+    let slope = bundled
+        .checks
+        .iter()
+        .find(|r| r.check.name == "thin plate: w_max/h linear in P0")
+        .unwrap();
+    assert_eq!(slope.status, Status::Pass);
+    // Our own sweep values per 10 kPa, from the Fig. 8 table's slope [1/MPa].
+    let table = &bundled.sections.iter().find(|s| s.0 == "Sweeps").unwrap().1;
+    let per_mpa: f64 = table
+        .lines()
+        .find(|l| l.starts_with("| thin"))
+        .unwrap()
+        .split('|')
+        .nth(3)
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    let mut csv = String::from("p0_kpa,w_over_h\n");
+    for k in 1..=5 {
+        let p_kpa = 20.0 * k as f64;
+        csv.push_str(&format!("{p_kpa},{}\n", per_mpa * p_kpa / 1e3 * 1.05));
+    }
+    std::fs::write(root.join("digitized/fig8a_lsdyna.csv"), &csv).unwrap();
+    let out = run(&store);
+    let check = out
+        .checks
+        .iter()
+        .find(|r| r.check.name.starts_with("Fig. 8(a)"))
+        .expect("point check added");
+    assert_eq!(check.status, Status::Pass, "{}", check.check.computed);
+    let mut csv: String = csv.lines().take(5).map(|l| format!("{l}\n")).collect();
+    csv.push_str(&format!("100,{}\n", per_mpa * 0.1 * 1.4));
+    std::fs::write(root.join("digitized/fig8a_lsdyna.csv"), &csv).unwrap();
+    let out = run(&store);
+    let check = out
+        .checks
+        .iter()
+        .find(|r| r.check.name.starts_with("Fig. 8(a)"))
+        .unwrap();
+    assert_eq!(check.status, Status::Fail);
+}

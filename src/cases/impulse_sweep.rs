@@ -3,9 +3,10 @@
 //! (improved added mass, 36 modes) against the two-step approach (Appendix C).
 
 use super::CaseOutput;
-use super::support::Claim;
+use super::support::{Claim, FigureSlot};
 use crate::added_mass::AddedMassModel;
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
+use crate::curves::Curve;
 use crate::daa1::ModalSystem;
 use crate::error::HarnessError;
 use crate::figure::{Panel, Series};
@@ -24,7 +25,7 @@ pub const TITLE: &str = "Sec. 5.2.1, Fig. 9: CFRP plate under varying peak press
 const TAU_S: f64 = 1.3e-3;
 const PRESSURES_MPA: [f64; 8] = [0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.6];
 
-pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let plate = paper::cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
     let reading = Reading::default();
     let water = paper::SEA_WATER;
@@ -78,6 +79,31 @@ pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             sig(ut, 4)
         ));
     }
+    let slots = vec![
+        (
+            FigureSlot {
+                figure: "Fig. 9(a)",
+                curve: "LS-DYNA/USA (DAA1) without cavitation, w_max/h vs P0 [Pa]",
+                stem: "fig9a_lsdyna",
+            },
+            Curve::new(
+                w_d.iter().map(|q| q.0 * 1e6).collect(),
+                w_d.iter().map(|q| q.1).collect(),
+            ),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 9(b)",
+                curve: "LS-DYNA/USA (DAA1) without cavitation, strain energy [J] vs I0 [N·s/m²]",
+                stem: "fig9b_lsdyna",
+            },
+            Curve::new(
+                u_d.iter().map(|q| q.0).collect(),
+                u_d.iter().map(|q| q.1).collect(),
+            ),
+        ),
+    ];
+    let slot_table = super::support::figure_point_checks(store, &slots, &mut checks)?;
     let under_w = "two-step underestimates the peak deflection in all cases";
     checks.push(
         under_w,
@@ -174,7 +200,7 @@ pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         title: TITLE.into(),
         reproduces: "Fig. 9: peak central deflection and peak strain energy of the thick CFRP plate against the peak pressure / applied impulse, DAA1 against the two-step approach.".into(),
         checks: checks.records,
-        sections: vec![("Sweep (LS-DYNA/USA points of Fig. 9: awaiting digitization)".into(), md)],
+        sections: vec![("Sweep".into(), md), ("LS-DYNA/USA points (validation)".into(), slot_table)],
         interpretations: vec![],
         figures: vec![super::support::figure("fig9_impulse_sweep.svg", "Fig. 9 — thick CFRP plate, τ = 1.3 ms; LS-DYNA/USA points await digitization", &panels, 2)],
         notes: vec!["Strain energy U = Σ ½·Kmn·Wmn²·ab/4 from the condensed FSDT stiffness (no rotatory inertia), sampled at the output steps.".into()],

@@ -5,7 +5,7 @@
 //! this case does not depend on the unprinted similitude constants.
 
 use super::CaseOutput;
-use super::support::{Claim, prose, prose_values};
+use super::support::{Claim, FigureSlot, prose, prose_values};
 use crate::added_mass::AddedMassModel;
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
 use crate::daa1::ModalSystem;
@@ -156,6 +156,29 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ));
         }
     }
+    let ours = crate::curves::Curve::new(
+        daa1_pts.iter().map(|q| q.0).collect(),
+        daa1_pts.iter().map(|q| q.1).collect(),
+    );
+    let slots = vec![
+        (
+            FigureSlot {
+                figure: "Fig. 10",
+                curve: "LS-DYNA/USA (DAA1) without cavitation, ŵ vs τ/T0",
+                stem: "fig10_lsdyna_no_cavitation",
+            },
+            ours.clone(),
+        ),
+        (
+            FigureSlot {
+                figure: "Fig. 10",
+                curve: "LS-DYNA/USA (DAA1) with cavitation, ŵ vs τ/T0",
+                stem: "fig10_lsdyna_cavitation",
+            },
+            ours,
+        ),
+    ];
+    let slot_table = super::support::figure_point_checks(store, &slots, &mut checks)?;
     claims.push(Claim::untestable(
         "Sec. 5.2.2",
         "Both of the LS-DYNA/USA (DAA1) results (with/without cavitation) converge to that of the analytical ones and the discrepancy is found to be within ±15%",
@@ -194,10 +217,10 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         reproduces: "Fig. 10: ŵ_max of Eq. (30) for the six Table 4 loads, DAA1 without cavitation against the two-step approach, and the stated validity bounds in τ/T0."
             .into(),
         checks: checks.records,
-        sections: vec![(
-            "Sweep (LS-DYNA/USA points of Fig. 10: awaiting digitization)".into(),
-            format!("{md}\nT0 = 1/(4 f0) = {} µs with our f0 = {} Hz.\n", sig(t0 * 1e6, 4), sig(f0, 5)),
-        )],
+        sections: vec![
+            ("Sweep".into(), format!("{md}\nT0 = 1/(4 f0) = {} µs with our f0 = {} Hz.\n", sig(t0 * 1e6, 4), sig(f0, 5))),
+            ("LS-DYNA/USA points (validation)".into(), slot_table),
+        ],
         interpretations: vec![],
         figures: vec![super::support::figure("fig10_psi_sweep.svg", "Fig. 10 — FSI parameter sweep, thick CFRP plate; LS-DYNA/USA points await digitization", &[panel], 1)],
         notes: vec!["The two-step approach uses Greenspon's added mass, as Appendix C prints (Eq. (26)); DAA1 uses the improved Eq. (28) as Sec. 5 states for all parametric studies.".into()],

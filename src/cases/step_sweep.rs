@@ -4,7 +4,7 @@
 //! 0.5 — the stated validity limit — is reported.
 
 use super::CaseOutput;
-use super::support::{Claim, prose, prose_values};
+use super::support::{Claim, FigureSlot, prose, prose_values};
 use crate::added_mass::AddedMassModel;
 use crate::compare::{CheckList, Expected, Relation, Tolerance};
 use crate::daa1::ModalSystem;
@@ -61,6 +61,7 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     );
     let mut slopes = Vec::new();
     let mut claims = Vec::new();
+    let mut slots = Vec::new();
     for p in &plates {
         let plate = paper::steel_plate(p.side_m);
         let h = plate.thickness_m();
@@ -87,11 +88,29 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             points.push((p0 / p.unit.1, ratio));
             per_pa.push(ratio / p0);
         }
+        slots.push((
+            FigureSlot {
+                figure: if p.label == "thin" {
+                    "Fig. 8(a)"
+                } else {
+                    "Fig. 8(b)"
+                },
+                curve: "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
+                stem: if p.label == "thin" {
+                    "fig8a_lsdyna"
+                } else {
+                    "fig8b_lsdyna"
+                },
+            },
+            crate::curves::Curve::new(p.pressures_pa.clone(), points.iter().map(|q| q.1).collect()),
+        ));
         let mean = per_pa.iter().sum::<f64>() / per_pa.len() as f64;
         let spread = per_pa
             .iter()
             .map(|s| ((s - mean) / mean).abs())
             .fold(0.0, f64::max);
+        // Rounding noise (~1e-15) is reported as 0 so the golden summary does not track it.
+        let spread = if spread < 1e-12 { 0.0 } else { spread };
         let name = format!("{} plate: w_max/h linear in P0", p.label);
         checks.push(
             name.clone(),
@@ -138,6 +157,7 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ],
         });
     }
+    let slot_table = super::support::figure_point_checks(store, &slots, &mut checks)?;
     let stiffer = "thick plate deflects less per unit pressure than the thin plate";
     checks.push(
         stiffer,
@@ -160,7 +180,7 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         title: TITLE.into(),
         reproduces: "Fig. 8: w_max/h against the step pressure for the thin and thick steel plates, and the pressure at which the stated validity limit w_max/h = 0.5 is reached.".into(),
         checks: checks.records,
-        sections: vec![("Sweeps (LS-DYNA/USA points of Fig. 8: awaiting digitization)".into(), md)],
+        sections: vec![("Sweeps".into(), md), ("LS-DYNA/USA points (validation)".into(), slot_table)],
         interpretations: vec![],
         figures: vec![super::support::figure("fig8_step_sweep.svg", "Fig. 8 — steel plates under step pressures; LS-DYNA/USA points await digitization", &panels, 2)],
         notes: vec![],

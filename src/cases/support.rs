@@ -341,6 +341,60 @@ pub fn figure_slot_checks(
     Ok(md)
 }
 
+/// Point-wise checks of sweep figures (Figs. 8–10): each digitized LS-DYNA/USA point inside our
+/// sweep's range is compared with our curve (SI x, linearly interpolated) at the same x; the
+/// check is the worst ratio of deviation to allowance (±15 %, Sec. 6, plus 2 px of digitization
+/// in y), which must not exceed 1.
+pub fn figure_point_checks(
+    store: &ReferenceStore,
+    slots: &[(FigureSlot, Curve)],
+    checks: &mut CheckList,
+) -> Result<String, HarnessError> {
+    let dir = store.root.join("digitized");
+    let mut md = String::from(
+        "| Figure | Curve | Status | Points compared | Worst deviation / allowance |\n|---|---|---|---|---|\n",
+    );
+    for (slot, ours) in slots {
+        match load_digitized(&dir, slot.stem)? {
+            None => md.push_str(&format!(
+                "| {} | {} | awaiting digitization (`reference/digitized/{}.csv`) | | |\n",
+                slot.figure, slot.curve, slot.stem
+            )),
+            Some(d) => {
+                let (lo, hi) = (ours.t_s[0], ours.t_s[ours.t_s.len() - 1]);
+                let dig_y = DIGITIZATION_PX * d.y_pixel_si;
+                let ratios: Vec<f64> = d
+                    .curve
+                    .t_s
+                    .iter()
+                    .zip(&d.curve.y)
+                    .filter(|(x, _)| **x >= lo && **x <= hi)
+                    .map(|(x, y)| (ours.at(*x) - y).abs() / (LSDYNA_REL_TOL * y.abs() + dig_y))
+                    .collect();
+                let worst = ratios.iter().fold(0.0f64, |m, r| m.max(*r));
+                checks.push(
+                    format!("{} {} points", slot.figure, slot.curve),
+                    format!("{}, digitized `reference/digitized/{}.csv` (validation), {} points inside our sweep", slot.figure, slot.stem, ratios.len()),
+                    if ratios.is_empty() { f64::NAN } else { worst },
+                    1.0,
+                    "1",
+                    Relation::AtMost,
+                    Tolerance::absolute(0.0, format!("deviation within ±15 % (Sec. 6) plus ±{DIGITIZATION_PX} px digitization at every point")),
+                    Expected::Pass,
+                );
+                md.push_str(&format!(
+                    "| {} | {} | digitized, checked | {} | {} |\n",
+                    slot.figure,
+                    slot.curve,
+                    ratios.len(),
+                    sig(worst, 3)
+                ));
+            }
+        }
+    }
+    Ok(md)
+}
+
 /// A figure built from panels.
 pub fn figure(
     file_name: &str,
