@@ -80,10 +80,13 @@ pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         if e.is_finite() { e } else { f64::INFINITY }
     };
     let (e_nsfd, e_exact) = (err(Scheme::Nsfd, 0.5e-3), err(Scheme::Exact, 0.5e-3));
+    // The exact integrator's error is rounding (~1e-11); it is recorded as its 1e-9 bound so
+    // the golden summary does not track rounding noise.
+    let e_exact = e_exact.max(1e-9);
     let ordering = "at the paper's step the exact integrator is more accurate than NSFD";
     checks.push(
         ordering,
-        "thick CFRP, 144 modes, Δt = 0.1 µs, 0.5 ms; max relative error of the centre deflection against the eigen-decomposition solution (exact solution): exact against NSFD",
+        "thick CFRP, 144 modes, Δt = 0.1 µs, 0.5 ms; max relative error of the centre deflection against the eigen-decomposition solution (exact solution): exact (rounding, recorded as its bound 1e-9) against NSFD",
         e_exact,
         e_nsfd,
         "1",
