@@ -77,6 +77,19 @@ pub enum Command {
     },
 }
 
+/// Write to stdout; a closed pipe (`| head`) ends the output quietly instead of panicking.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write;
+        let mut lock = std::io::stdout().lock();
+        if let Err(e) = write!(lock, $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+        }
+    }};
+}
+
 /// Outcome of a command: the exit code it asks for.
 pub type ExitCode = i32;
 
@@ -134,14 +147,17 @@ fn all_as_expected(outputs: &[CaseOutput]) -> bool {
 }
 
 fn print_checks(o: &CaseOutput) {
-    println!("{}: {}", o.name, o.title);
-    println!(
-        "{:<70} {:>14} {:>14} {:>12}  status",
-        "check", "paper", "ours", "allowance"
+    out!("{}: {}\n", o.name, o.title);
+    out!(
+        "{:<70} {:>14} {:>14} {:>12}  status\n",
+        "check",
+        "reference",
+        "ours",
+        "allowance"
     );
     for r in &o.checks {
-        println!(
-            "{:<70} {:>14} {:>14} {:>12}  {}",
+        out!(
+            "{:<70} {:>14} {:>14} {:>12}  {}\n",
             r.check.name,
             sig(r.check.reference, 6),
             sig(r.check.computed, 6),
@@ -172,9 +188,9 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             let store = store(reference);
             for c in cases::registry() {
                 let o = (c.run)(&store)?;
-                println!("{} — {} ({} checks)", c.name, c.title, o.checks.len());
+                out!("{} — {} ({} checks)\n", c.name, c.title, o.checks.len());
                 for r in &o.checks {
-                    println!("  {}", r.check.name);
+                    out!("  {}\n", r.check.name);
                 }
             }
             Ok(0)
@@ -212,13 +228,7 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             let csv = crate::simulate::to_csv(&history);
             match out {
                 Some(path) => report::write_file_atomic(&path, csv.as_bytes())?,
-                None => {
-                    use std::io::Write;
-                    let stdout = std::io::stdout();
-                    let mut lock = stdout.lock();
-                    // A closed pipe (e.g. `| head`) is not an error worth a panic.
-                    let _ = lock.write_all(csv.as_bytes());
-                }
+                None => out!("{csv}"),
             }
             Ok(0)
         }
@@ -235,19 +245,19 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             if csv {
                 let mut rows = results.table5.clone();
                 rows.extend(results.work_precision.iter().cloned());
-                print!("{}", crate::bench::to_csv(&rows));
+                out!("{}", crate::bench::to_csv(&rows));
             } else {
-                print!("{md}");
+                out!("{md}");
             }
             Ok(0)
         }
         Command::Modes { scenario } => {
             let s = Scenario::load(&scenario)?;
             let (plate, modes) = s.plate_for_modes()?;
-            println!("m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz");
+            out!("m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz\n");
             for row in mode_frequencies(plate, &s.fluid, modes, &Default::default()) {
-                println!(
-                    "{},{},{},{},{}",
+                out!(
+                    "{},{},{},{},{}\n",
                     row.mode.m,
                     row.mode.n,
                     sig(row.f_air_hz, 10),

@@ -226,3 +226,32 @@ fn every_golden_snapshot_belongs_to_a_case_and_every_case_has_one() {
         );
     }
 }
+
+#[test]
+fn a_closed_stdout_pipe_is_not_a_panic() {
+    use std::io::Read;
+    // ~1 MB of CSV: far more than a pipe buffer, so the writer meets the closed pipe.
+    let dir = tempfile::tempdir().unwrap();
+    let src = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios/steel_step.toml"),
+    )
+    .unwrap();
+    let file = scenario(
+        dir.path(),
+        "long.toml",
+        &src.replace("output_every = 10", "output_every = 1"),
+    );
+    let mut child = bin()
+        .arg("simulate")
+        .arg(&file)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap(); // then the pipe is closed
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(0));
+}
