@@ -342,3 +342,42 @@ fn taylor_is_daa1_without_added_mass() {
         );
     }
 }
+
+#[test]
+fn probes_anywhere_on_the_plate() {
+    // At the centre the default probe; on a simply-supported edge every mode shape vanishes;
+    // at a point of symmetry the response is mirrored.
+    let plate = paper::steel_plate(paper::THICK_SIDE_M);
+    let base = steel_step(3);
+    let at = |x: f64, y: f64| {
+        ModalSystem::plate(
+            paper::SEA_WATER,
+            base.wave,
+            &plate,
+            3,
+            AddedMassModel::Greenspon,
+            &Reading::default(),
+        )
+        .with_probe_at(&plate, x, y)
+    };
+    let centre = run(&at(0.05, 0.05), Scheme::Exact, 1e-7, 2e-4);
+    let default = run(&base, Scheme::Exact, 1e-7, 2e-4);
+    assert_eq!(centre.samples, default.samples);
+    let edge = run(&at(0.0, 0.03), Scheme::Exact, 1e-7, 2e-4);
+    assert!(
+        edge.samples
+            .iter()
+            .all(|s| s.w_m.abs() < 1e-18 && s.v_m_per_s.abs() < 1e-12)
+    );
+    let (p, q) = (
+        run(&at(0.02, 0.07), Scheme::Exact, 1e-7, 2e-4),
+        run(&at(0.07, 0.02), Scheme::Exact, 1e-7, 2e-4),
+    );
+    let scale = p.samples.iter().map(|s| s.w_m.abs()).fold(0.0, f64::max);
+    for (a, b) in p.samples.iter().zip(&q.samples) {
+        // Modes (m, n) and (n, m) of a square isotropic plate are identical: rounding only.
+        assert!((a.w_m - b.w_m).abs() <= 1e-12 * scale);
+    }
+    let quarter = run(&at(0.025, 0.05), Scheme::Exact, 1e-7, 2e-4);
+    assert!(quarter.peak_deflection().0 < centre.peak_deflection().0);
+}
