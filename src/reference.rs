@@ -14,6 +14,12 @@ pub struct PrintedValue {
 }
 
 impl PrintedValue {
+    /// The value with the digits it was printed with ("0.450", "17.00").
+    pub fn as_printed(&self) -> String {
+        let decimals = (-(2.0 * self.half_unit).log10()).round().max(0.0) as usize;
+        format!("{:.decimals$}", self.value)
+    }
+
     /// Parse a plain decimal ("-0.7", "1.300", "13258"); a trailing `%` is allowed and dropped.
     pub fn parse(text: &str) -> Option<PrintedValue> {
         let t = text.trim().trim_end_matches('%');
@@ -183,6 +189,9 @@ mod tests {
         let p = PrintedValue::parse("-0.7%").unwrap();
         assert_eq!(p.value, -0.7);
         assert!(PrintedValue::parse("1e3").is_none());
+        assert_eq!(PrintedValue::parse("0.450").unwrap().as_printed(), "0.450");
+        assert_eq!(PrintedValue::parse("17.00").unwrap().as_printed(), "17.00");
+        assert_eq!(PrintedValue::parse("13258").unwrap().as_printed(), "13258");
         assert!(PrintedValue::parse("abc").is_none());
     }
 
