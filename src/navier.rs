@@ -40,8 +40,38 @@ pub fn navier_matrix(
     [[k11, k12, k13], [k12, k22, k23], [k13, k23, k33]]
 }
 
-/// Modal stiffness per unit area Kmn [N/m³], Eq. (A1).
+/// Modal stiffness per unit area Kmn [N/m³], Eq. (A1), evaluated in a numerically stable but
+/// algebraically identical form. With the bending block B = [[K22 − A55, K23], [K23, K33 − A44]],
+/// the shear block G = diag(A55, A44) and d = (mπ/a, nπ/b), (A1) is the Schur complement
+/// K11 − (Gd)ᵀ(B + G)⁻¹(Gd) = dᵀ(B⁻¹ + G⁻¹)⁻¹d (Woodbury identity). As printed, (A1) subtracts
+/// two nearly equal terms of order A·(π/a)² for thin plates and loses about log10((a/h)²) digits;
+/// the form used here does not (see the tests).
 pub fn modal_stiffness_n_per_m3(
+    s: &SectionStiffness,
+    length_x_m: f64,
+    length_y_m: f64,
+    m: u32,
+    n: u32,
+    coupling: TwistCoupling,
+) -> f64 {
+    let k = navier_matrix(s, length_x_m, length_y_m, m, n, coupling);
+    let d = [m as f64 * PI / length_x_m, n as f64 * PI / length_y_m];
+    let b = [
+        [k[1][1] - s.a55_n_per_m, k[1][2]],
+        [k[1][2], k[2][2] - s.a44_n_per_m],
+    ];
+    let det_b = b[0][0] * b[1][1] - b[0][1] * b[0][1];
+    // C = B⁻¹ + G⁻¹, then Kmn = dᵀ C⁻¹ d.
+    let c = [
+        [b[1][1] / det_b + 1.0 / s.a55_n_per_m, -b[0][1] / det_b],
+        [-b[0][1] / det_b, b[0][0] / det_b + 1.0 / s.a44_n_per_m],
+    ];
+    let det_c = c[0][0] * c[1][1] - c[0][1] * c[0][1];
+    (d[0] * d[0] * c[1][1] - 2.0 * d[0] * d[1] * c[0][1] + d[1] * d[1] * c[0][0]) / det_c
+}
+
+/// Eq. (A1) evaluated literally, kept to verify [`modal_stiffness_n_per_m3`].
+pub fn modal_stiffness_a1_literal_n_per_m3(
     s: &SectionStiffness,
     length_x_m: f64,
     length_y_m: f64,
@@ -83,6 +113,35 @@ mod tests {
                 PI * PI * ((m * m) as f64 / (a * a) + (n * n) as f64 / (b * b)) * (d / ms).sqrt();
             assert!((omega / classical - 1.0).abs() < 1e-6, "mode ({m},{n})");
         }
+    }
+
+    #[test]
+    fn stable_form_equals_a1_as_printed() {
+        use crate::interpretation::CfrpStacking;
+        let cfrp = crate::paper::cfrp_plate(0.1, CfrpStacking::default()).section();
+        let steel = Laminate::isotropic(200e9, 0.3, 5.76e-3).section_stiffness(5.0 / 6.0);
+        for s in [cfrp, steel] {
+            for (m, n) in [(1, 1), (1, 3), (3, 1), (3, 3), (7, 5)] {
+                for coupling in [TwistCoupling::Reddy, TwistCoupling::AsPrinted] {
+                    let a = modal_stiffness_n_per_m3(&s, 0.1, 0.13, m, n, coupling);
+                    let b = modal_stiffness_a1_literal_n_per_m3(&s, 0.1, 0.13, m, n, coupling);
+                    assert!(
+                        (a / b - 1.0).abs() < 1e-10,
+                        "({m},{n}) {coupling:?}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn stable_form_keeps_square_plate_symmetry_for_very_thin_plates() {
+        // a/h = 763: the literal (A1) breaks this symmetry by 4e-12; the stable form by < 1e-13.
+        let s = Laminate::isotropic(200e9, 0.3, 0.0011995968713102757).section_stiffness(5.0 / 6.0);
+        let a = 0.9153989090257484;
+        let k13 = modal_stiffness_n_per_m3(&s, a, a, 1, 3, TwistCoupling::Reddy);
+        let k31 = modal_stiffness_n_per_m3(&s, a, a, 3, 1, TwistCoupling::Reddy);
+        assert!((k13 / k31 - 1.0).abs() < 1e-13, "{}", k13 / k31 - 1.0);
     }
 
     #[test]
