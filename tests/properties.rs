@@ -81,7 +81,10 @@ proptest! {
         // Halving Δt must reduce the error (NSFD ~2x, RK4 ~16x); exact is exact at both.
         prop_assert!(err(Scheme::Nsfd, 2e-7) < 0.7 * err(Scheme::Nsfd, 4e-7));
         prop_assert!(err(Scheme::Rk4, 2e-7) < 0.2 * err(Scheme::Rk4, 4e-7) || err(Scheme::Rk4, 2e-7) < 1e-10);
-        prop_assert!(err(Scheme::Exact, 4e-7) < 1e-9);
+        // The exact propagator's W row carries ~3e-12 relative error per step (scaling and
+        // squaring of e^{MΔt}; measured on a lightly damped case), accumulated over the 1000
+        // steps here: 1e-8 bounds it. On the paper's cases the accumulated error is ~1e-11.
+        prop_assert!(err(Scheme::Exact, 4e-7) < 1e-8);
     }
 
     #[test]
