@@ -33,8 +33,8 @@ pub struct ModeCoefficients {
     pub load_coefficient: f64,
     /// Df = ρw cw / Mf [1/s]; 0 for Taylor.
     pub decay_rate_per_s: f64,
-    /// Strain energy per W²: ½·Kmn·Af/4 for a plate mode [J/m²], ½·K for the rigid plate
-    /// (energy per unit plate area) [J/m⁴·m² = N/m³].
+    /// Strain energy per W²: ½·Kmn·Af/4 for a plate mode [J/m²], so Σ e·W² is in J; ½·K for
+    /// the rigid plate [J/m⁴], so e·W² is an energy per unit plate area [J/m²].
     pub strain_energy_per_w2: f64,
 }
 

@@ -37,7 +37,7 @@ pub fn sig(x: f64, digits: usize) -> String {
     }
 }
 
-/// A percentage with one decimal, e.g. `-0.7 %`.
+/// A percentage with two decimals, e.g. `-0.70 %`.
 pub fn percent(fraction: f64) -> String {
     if fraction.is_finite() {
         format!("{:.2} %", fraction * 100.0)
