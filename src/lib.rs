@@ -8,6 +8,9 @@
 //!
 //! SI units throughout; every public quantity carries its unit in its name.
 
+// Doc comments write units in brackets ("[Hz]", "[s]"): they are units, not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 pub mod added_mass;
 pub mod bench;
 pub mod cases;
