@@ -187,6 +187,23 @@ pub struct ModeState {
     pub p_pa: f64,
 }
 
+thread_local! {
+    /// Right-hand-side evaluations on this thread, counted so the claim "NSFD needs no additional
+    /// function evaluations" is measured rather than asserted ([`rate_evaluations`]).
+    static RATE_EVALUATIONS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// Right-hand-side evaluations ([`ModeCoefficients::rate`]) made on this thread so far.
+pub fn rate_evaluations() -> u64 {
+    RATE_EVALUATIONS.with(|c| c.get())
+}
+
+/// Record `n` evaluations; a scheme counts its calls of [`ModeCoefficients::rate`] in a local
+/// and reports them once per step (a thread-local update per call would double RK4's cost).
+pub(crate) fn record_rate_evaluations(n: u64) {
+    RATE_EVALUATIONS.with(|c| c.set(c.get() + n));
+}
+
 impl ModeCoefficients {
     /// V̇ = −ω² W + (c Pi + p)/ms.
     pub fn acceleration(&self, s: &ModeState, incident_pa: f64, areal_mass: f64) -> f64 {

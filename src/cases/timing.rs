@@ -50,12 +50,11 @@ fn step_costs(steps: u32, repeats: usize) -> (f64, f64) {
 pub fn run_case(_store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let mut checks = CheckList::new(NAME);
     let sys = system(&WORKLOADS[1]);
-    let evaluations =
-        |s: Scheme| Stepper::new(s, &sys, 1e-7).function_evaluations_per_step() as f64;
+    let evaluations = |s: Scheme| Stepper::measured_evaluations_per_mode_step(s, &sys, 1e-7);
     let no_extra = "NSFD needs no right-hand-side evaluation per step; RK4 needs 4";
     checks.push(
         no_extra,
-        "Sec. 2.1: \"Unlike the well-known Runge-Kutta scheme, the present scheme does not require additional function evaluations\"; evaluations per mode and step, NSFD minus RK4",
+        "Sec. 2.1: \"Unlike the well-known Runge-Kutta scheme, the present scheme does not require additional function evaluations\"; evaluations per mode and step counted over one step, NSFD minus RK4",
         evaluations(Scheme::Nsfd) - evaluations(Scheme::Rk4),
         -4.0,
         "1",

@@ -97,12 +97,17 @@ impl Stepper {
         }
     }
 
-    /// Right-hand-side evaluations per mode and step (RK4: 4; NSFD and exact: none — they use
-    /// precomputed closed-form coefficients).
-    pub fn function_evaluations_per_step(&self) -> u32 {
-        match self {
-            Stepper::Rk4(_) => 4,
-            _ => 0,
-        }
+    /// Right-hand-side evaluations per mode and step, measured: one step of this scheme from the
+    /// initial state, counted by [`crate::daa1::rate_evaluations`].
+    pub fn measured_evaluations_per_mode_step(
+        scheme: Scheme,
+        system: &ModalSystem,
+        time_step_s: f64,
+    ) -> f64 {
+        let mut stepper = Stepper::new(scheme, system, time_step_s);
+        let mut states = ModalStates::initial(system);
+        let before = crate::daa1::rate_evaluations();
+        stepper.step(system, &mut states, 0.0);
+        (crate::daa1::rate_evaluations() - before) as f64 / system.modes.len().max(1) as f64
     }
 }
