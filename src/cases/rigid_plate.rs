@@ -91,7 +91,10 @@ pub fn run_case(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         let t = h.first_cavitation_s.unwrap_or(DURATION_S);
         let err = (t - 1.4e-3) / 1.4e-3;
         readings.push(ReadingScore {
-            label: format!("{label} (cut-off at {} ms)", sig(t * 1e3, 3)),
+            label: match h.first_cavitation_s {
+                Some(t) => format!("{label} (cut-off at {} ms)", sig(t * 1e3, 3)),
+                None => format!("{label} (no cut-off within 4 ms; scored at 4 ms)"),
+            },
             rms_rel_error: err.abs(),
             max_rel_error: err.abs(),
         });

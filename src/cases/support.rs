@@ -286,7 +286,7 @@ pub fn figure_slot_checks(
 ) -> Result<String, HarnessError> {
     let dir = store.root.join("digitized");
     let mut md = String::from(
-        "| Figure | Curve | Status | Peak paper | Peak ours | Sprague–Geers M / P / C | Russell RM / RP / RC |\n|---|---|---|---|---|---|---|\n",
+        "| Figure | Curve | Status | Peak LS-DYNA/USA | Peak ours | Sprague–Geers M / P / C | Russell RM / RP / RC |\n|---|---|---|---|---|---|---|\n",
     );
     for (slot, ours) in slots {
         match load_digitized(&dir, slot.stem)? {
