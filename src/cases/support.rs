@@ -278,67 +278,98 @@ pub fn load_digitized(dir: &Path, stem: &str) -> Result<Option<DigitizedCurve>, 
 /// Validation tolerance against LS-DYNA/USA curves: the paper's "discrepancy < ±15 %" (Sec. 6).
 pub const LSDYNA_REL_TOL: f64 = 0.15;
 
-/// Run the curve checks of every slot whose digitization is present; return the report lines.
+/// The report table of a list of slots: a row "awaiting digitization" for each slot whose CSV is
+/// absent, and `checked(slot, ours, digitization)` — which adds the slot's checks and returns its
+/// row — for each one present. `header` names the columns after Figure | Curve | Status.
+fn slot_table(
+    store: &ReferenceStore,
+    slots: &[(FigureSlot, Curve)],
+    header: &[&str],
+    mut checked: impl FnMut(&FigureSlot, &Curve, DigitizedCurve) -> String,
+) -> Result<String, HarnessError> {
+    let dir = store.root.join("digitized");
+    let columns = 3 + header.len();
+    let mut md = format!(
+        "| Figure | Curve | Status | {} |\n{}|\n",
+        header.join(" | "),
+        "|---".repeat(columns)
+    );
+    for (slot, ours) in slots {
+        let row = match load_digitized(&dir, slot.stem)? {
+            None => format!(
+                "awaiting digitization (`reference/digitized/{}.csv`) |{}",
+                slot.stem,
+                " |".repeat(header.len())
+            ),
+            Some(d) => format!("digitized, checked | {} |", checked(slot, ours, d)),
+        };
+        md.push_str(&format!("| {} | {} | {row}\n", slot.figure, slot.curve));
+    }
+    Ok(md)
+}
+
+/// Run the curve checks (peak value and time, ±15 % plus digitization) of every time-history
+/// slot whose digitization is present, with the curve metrics; return the report table.
 pub fn figure_slot_checks(
     store: &ReferenceStore,
     slots: &[(FigureSlot, Curve)],
     checks: &mut CheckList,
 ) -> Result<String, HarnessError> {
-    let dir = store.root.join("digitized");
-    let mut md = String::from(
-        "| Figure | Curve | Status | Peak LS-DYNA/USA | Peak ours | Sprague–Geers M / P / C | Russell RM / RP / RC |\n|---|---|---|---|---|---|---|\n",
-    );
-    for (slot, ours) in slots {
-        match load_digitized(&dir, slot.stem)? {
-            None => md.push_str(&format!(
-                "| {} | {} | awaiting digitization (`reference/digitized/{}.csv`) | | | | |\n",
-                slot.figure, slot.curve, slot.stem
-            )),
-            Some(d) => {
-                let (peak_ref, t_ref) = d.curve.peak();
-                let (peak_ours, t_ours) = ours.peak();
-                let dig_y = DIGITIZATION_PX * d.y_pixel_si;
-                let dig_x = DIGITIZATION_PX * d.x_pixel_si;
-                checks.push(
-                    format!("{} {} peak value", slot.figure, slot.curve),
-                    format!("{}, digitized `reference/digitized/{}.csv` (validation)", slot.figure, slot.stem),
-                    peak_ours,
-                    peak_ref,
-                    "SI",
-                    Relation::Near,
-                    Tolerance::new(dig_y, LSDYNA_REL_TOL, format!("±15 % (paper's validity claim, Sec. 6) plus ±{DIGITIZATION_PX} px digitization")),
-                    Expected::Pass,
-                );
-                checks.push(
-                    format!("{} {} peak time", slot.figure, slot.curve),
-                    format!("{}, digitized `reference/digitized/{}.csv` (validation)", slot.figure, slot.stem),
-                    t_ours,
-                    t_ref,
-                    "s",
-                    Relation::Near,
-                    Tolerance::new(dig_x, LSDYNA_REL_TOL, format!("±15 % (paper's validity claim, Sec. 6) plus ±{DIGITIZATION_PX} px digitization")),
-                    Expected::Pass,
-                );
-                let m = metrics(&d.curve, ours);
-                md.push_str(&format!(
-                    "| {} | {} | digitized, checked | {} at {} s | {} at {} s | {} / {} / {} | {} / {} / {} |\n",
-                    slot.figure,
-                    slot.curve,
-                    sig(peak_ref, 4),
-                    sig(t_ref, 3),
-                    sig(peak_ours, 4),
-                    sig(t_ours, 3),
-                    sig(m.sg_magnitude, 3),
-                    sig(m.sg_phase, 3),
-                    sig(m.sg_comprehensive, 3),
-                    sig(m.russell_magnitude, 3),
-                    sig(m.russell_phase, 3),
-                    sig(m.russell_comprehensive, 3)
-                ));
-            }
-        }
-    }
-    Ok(md)
+    let header = [
+        "Peak LS-DYNA/USA",
+        "Peak ours",
+        "Sprague–Geers M / P / C",
+        "Russell RM / RP / RC",
+    ];
+    slot_table(store, slots, &header, |slot, ours, d| {
+        let (peak_ref, t_ref) = d.curve.peak();
+        let (peak_ours, t_ours) = ours.peak();
+        let source = format!(
+            "{}, digitized `reference/digitized/{}.csv` (validation)",
+            slot.figure, slot.stem
+        );
+        let reason = format!(
+            "±15 % (paper's validity claim, Sec. 6) plus ±{DIGITIZATION_PX} px digitization"
+        );
+        checks.push(
+            format!("{} {} peak value", slot.figure, slot.curve),
+            source.clone(),
+            peak_ours,
+            peak_ref,
+            "SI",
+            Relation::Near,
+            Tolerance::new(
+                DIGITIZATION_PX * d.y_pixel_si,
+                LSDYNA_REL_TOL,
+                reason.clone(),
+            ),
+            Expected::Pass,
+        );
+        checks.push(
+            format!("{} {} peak time", slot.figure, slot.curve),
+            source,
+            t_ours,
+            t_ref,
+            "s",
+            Relation::Near,
+            Tolerance::new(DIGITIZATION_PX * d.x_pixel_si, LSDYNA_REL_TOL, reason),
+            Expected::Pass,
+        );
+        let m = metrics(&d.curve, ours);
+        format!(
+            "{} at {} s | {} at {} s | {} / {} / {} | {} / {} / {}",
+            sig(peak_ref, 4),
+            sig(t_ref, 3),
+            sig(peak_ours, 4),
+            sig(t_ours, 3),
+            sig(m.sg_magnitude, 3),
+            sig(m.sg_phase, 3),
+            sig(m.sg_comprehensive, 3),
+            sig(m.russell_magnitude, 3),
+            sig(m.russell_phase, 3),
+            sig(m.russell_comprehensive, 3)
+        )
+    })
 }
 
 /// Point-wise checks of sweep figures (Figs. 8–10): each digitized LS-DYNA/USA point inside our
@@ -350,49 +381,40 @@ pub fn figure_point_checks(
     slots: &[(FigureSlot, Curve)],
     checks: &mut CheckList,
 ) -> Result<String, HarnessError> {
-    let dir = store.root.join("digitized");
-    let mut md = String::from(
-        "| Figure | Curve | Status | Points compared | Worst deviation / allowance |\n|---|---|---|---|---|\n",
-    );
-    for (slot, ours) in slots {
-        match load_digitized(&dir, slot.stem)? {
-            None => md.push_str(&format!(
-                "| {} | {} | awaiting digitization (`reference/digitized/{}.csv`) | | |\n",
-                slot.figure, slot.curve, slot.stem
-            )),
-            Some(d) => {
-                let (lo, hi) = (ours.t_s[0], ours.t_s[ours.t_s.len() - 1]);
-                let dig_y = DIGITIZATION_PX * d.y_pixel_si;
-                let ratios: Vec<f64> = d
-                    .curve
-                    .t_s
-                    .iter()
-                    .zip(&d.curve.y)
-                    .filter(|(x, _)| **x >= lo && **x <= hi)
-                    .map(|(x, y)| (ours.at(*x) - y).abs() / (LSDYNA_REL_TOL * y.abs() + dig_y))
-                    .collect();
-                let worst = ratios.iter().fold(0.0f64, |m, r| m.max(*r));
-                checks.push(
-                    format!("{} {} points", slot.figure, slot.curve),
-                    format!("{}, digitized `reference/digitized/{}.csv` (validation), {} points inside our sweep", slot.figure, slot.stem, ratios.len()),
-                    if ratios.is_empty() { f64::NAN } else { worst },
-                    1.0,
-                    "1",
-                    Relation::AtMost,
-                    Tolerance::absolute(0.0, format!("deviation within ±15 % (Sec. 6) plus ±{DIGITIZATION_PX} px digitization at every point")),
-                    Expected::Pass,
-                );
-                md.push_str(&format!(
-                    "| {} | {} | digitized, checked | {} | {} |\n",
-                    slot.figure,
-                    slot.curve,
-                    ratios.len(),
-                    sig(worst, 3)
-                ));
-            }
-        }
-    }
-    Ok(md)
+    slot_table(
+        store,
+        slots,
+        &["Points compared", "Worst deviation / allowance"],
+        |slot, ours, d| {
+            let (lo, hi) = (ours.t_s[0], ours.t_s[ours.t_s.len() - 1]);
+            let dig_y = DIGITIZATION_PX * d.y_pixel_si;
+            let ratios: Vec<f64> = d
+                .curve
+                .t_s
+                .iter()
+                .zip(&d.curve.y)
+                .filter(|(x, _)| **x >= lo && **x <= hi)
+                .map(|(x, y)| (ours.at(*x) - y).abs() / (LSDYNA_REL_TOL * y.abs() + dig_y))
+                .collect();
+            let worst = ratios.iter().fold(0.0f64, |m, r| m.max(*r));
+            checks.push(
+            format!("{} {} points", slot.figure, slot.curve),
+            format!(
+                "{}, digitized `reference/digitized/{}.csv` (validation), {} points inside our sweep",
+                slot.figure,
+                slot.stem,
+                ratios.len()
+            ),
+            if ratios.is_empty() { f64::NAN } else { worst },
+            1.0,
+            "1",
+            Relation::AtMost,
+            Tolerance::absolute(0.0, format!("deviation within ±15 % (Sec. 6) plus ±{DIGITIZATION_PX} px digitization at every point")),
+            Expected::Pass,
+        );
+            format!("{} | {}", ratios.len(), sig(worst, 3))
+        },
+    )
 }
 
 /// A figure built from panels.
