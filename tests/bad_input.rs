@@ -1,5 +1,7 @@
 //! The bad-input corpus: every case goes through the real binary and must exit 2 with a message
 //! naming the file, the field or line, and the offending value — never a panic.
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -272,26 +274,9 @@ fn modes_rejects_a_rigid_structure_and_a_missing_file() {
 
 /// A copy of the bundled reference folder with one file replaced.
 fn reference_with(file: &str, text: &[u8]) -> (tempfile::TempDir, PathBuf) {
-    let dir = tempfile::tempdir().unwrap();
-    let root = dir.path().join("reference");
-    copy_dir(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"),
-        &root,
-    );
+    let (dir, root) = common::reference_copy();
     std::fs::write(root.join(file), text).unwrap();
     (dir, root)
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        if e.path().is_dir() {
-            copy_dir(&e.path(), &to.join(e.file_name()));
-        } else {
-            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
-        }
-    }
 }
 
 fn bundled(file: &str) -> String {

@@ -2,23 +2,11 @@
 //! placed in `reference/digitized/` make the figure's curve checks run with no code change.
 //! The fixture curve is synthetic — our own CFRP deflection history, scaled — written into a
 //! temporary copy of `reference/` by the test itself; it is not a reference value.
-use std::path::Path;
+mod common;
+
 use undex_daa::cases;
 use undex_daa::compare::Status;
 use undex_daa::reference::ReferenceStore;
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        let target = to.join(e.file_name());
-        if e.path().is_dir() {
-            copy_dir(&e.path(), &target);
-        } else {
-            std::fs::copy(e.path(), target).unwrap();
-        }
-    }
-}
 
 const CALIBRATION: &str = r#"
 figure = "Fig. 5(a)"
@@ -39,12 +27,7 @@ plot_height_px = 650
 
 /// A temporary reference store with a digitized Fig. 5(a) curve: ours scaled by `scale` in w.
 fn store_with_curve(scale: f64) -> (tempfile::TempDir, ReferenceStore) {
-    let dir = tempfile::tempdir().unwrap();
-    let root = dir.path().join("reference");
-    copy_dir(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"),
-        &root,
-    );
+    let (dir, root) = common::reference_copy();
     let bundled = ReferenceStore::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference"));
     let out = (cases::find("cfrp_exponential").unwrap().run)(&bundled).unwrap();
     let fig = out
@@ -160,12 +143,7 @@ fn non_monotonic_time_is_an_error_naming_line_and_value() {
 fn digitized_sweep_points_are_checked_point_by_point() {
     // Fig. 8(a): the thin-plate sweep. Synthetic points: w_max/h of our own linear sweep,
     // 0.2 per 20 kPa (ours is ≈ 0.1 per 10 kPa), written by the test; then one point 40 % off.
-    let dir = tempfile::tempdir().unwrap();
-    let root = dir.path().join("reference");
-    copy_dir(
-        &Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"),
-        &root,
-    );
+    let (_dir, root) = common::reference_copy();
     let cal = CALIBRATION
         .replace("t_ms", "p0_kpa")
         .replace("w_center_mm", "w_over_h")

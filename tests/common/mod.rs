@@ -42,3 +42,26 @@ pub fn assert_case_and_snapshot(output: &CaseOutput) {
         insta::assert_snapshot!(output.name.clone(), output.golden_summary());
     });
 }
+
+/// A temporary copy of the bundled `reference/` folder: (the temporary folder, the copy's root).
+pub fn reference_copy() -> (tempfile::TempDir, std::path::PathBuf) {
+    fn copy_dir(from: &std::path::Path, to: &std::path::Path) {
+        std::fs::create_dir_all(to).unwrap();
+        for e in std::fs::read_dir(from).unwrap() {
+            let e = e.unwrap();
+            let target = to.join(e.file_name());
+            if e.path().is_dir() {
+                copy_dir(&e.path(), &target);
+            } else {
+                std::fs::copy(e.path(), target).unwrap();
+            }
+        }
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path().join("reference");
+    copy_dir(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("reference"),
+        &root,
+    );
+    (dir, root)
+}
