@@ -8,7 +8,7 @@ mod digitized;
 mod figures;
 
 use support::{assert_case_and_snapshot, run_case};
-use undex_daa::harness::compare::Status;
+use undex_daa::harness::compare::{Expected, Status};
 
 /// A time-domain case: snapshot and checks, and it has its checks and its figure.
 fn time_domain_case(name: &str) {
@@ -70,9 +70,28 @@ fn daa1_accuracy() {
 fn literature() {
     let out = run_case("literature");
     assert_case_and_snapshot(&out);
-    // 4 FV52 modes + their accuracy, 8 thin-plate modes × (classical, FSDT), 4 Reddy & Chao,
-    // 5 × 4 Leissa.
-    assert_eq!(out.checks.len(), 4 + 1 + 8 * 2 + 4 + 20);
+    // 4 FV52 modes + their accuracy, 8 thin-plate modes × (classical, FSDT), 4 Mindlin plates,
+    // 6 Whitney & Pagano, 4 Reddy & Chao, 5 × 4 Leissa.
+    assert_eq!(out.checks.len(), 4 + 1 + 8 * 2 + 4 + 6 + 4 + 20);
+    // Whitney & Pagano print exact FSDT with rotatory inertia, the theory of
+    // `rotary_inertia = true`: every value must be met to its digits, none declared away; so
+    // must Hashemi & Arsanjani's exact Mindlin-plate values.
+    let exact_fsdt: Vec<_> = out
+        .checks
+        .iter()
+        .filter(|r| {
+            r.check.name.starts_with("Whitney & Pagano") || r.check.name.starts_with("Hashemi")
+        })
+        .collect();
+    assert_eq!(exact_fsdt.len(), 6 + 2);
+    for r in exact_fsdt {
+        assert_eq!(r.status, Status::Pass, "{}: {:?}", r.check.name, r.check);
+        assert!(
+            matches!(r.check.expected, Expected::Pass),
+            "{}",
+            r.check.name
+        );
+    }
     // The declared cause of the Reddy & Chao gaps: FSDT below the transcription by a gap that
     // grows as the plate thins (the checks are listed by increasing a/h).
     let gaps: Vec<f64> = out

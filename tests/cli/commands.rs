@@ -56,6 +56,56 @@ fn modes_csv(args: &[&str], text: &str, dir: &Path) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// `modes` with `rotary_inertia = true` meets Whitney & Pagano's exact FSDT frequencies of the
+/// cross-ply [0/90/90/0] plate (reference/literature/, E1/E2 = 40) to their printed digits,
+/// through the scenario file and the printed CSV, at every a/h of the reference table.
+#[test]
+fn modes_with_rotary_inertia_meets_whitney_pagano() {
+    let reference = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("reference/literature/whitney_pagano_cross_ply_frequencies.csv"),
+    )
+    .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let (a_m, e2_pa, rho): (f64, f64, f64) = (0.1, 1e10, 1500.0);
+    let mut rows = 0;
+    for line in reference.lines().skip(1) {
+        let (a_over_h, printed) = line.split_once(',').unwrap();
+        let (a_over_h, printed): (f64, f64) = (a_over_h.parse().unwrap(), printed.parse().unwrap());
+        let h = a_m / a_over_h;
+        let text = format!(
+            r#"
+[structure]
+kind = "plate"
+length_x = {a_m}
+length_y = {a_m}
+density = {rho}
+modes = 1
+added_mass = "improved"
+rotary_inertia = true
+shear_correction = 0.8333333333333334
+material = {{ kind = "laminate", e1 = {e1}, e2 = {e2_pa}, nu12 = 0.25, g12 = {g12}, g13 = {g12}, g23 = {g23}, ply_thickness = {ply}, angles_deg = [0, 90, 90, 0] }}
+"#,
+            e1 = 40.0 * e2_pa,
+            g12 = 0.6 * e2_pa,
+            g23 = 0.5 * e2_pa,
+            ply = h / 4.0
+        );
+        let csv = modes_csv(&["modes"], &text, dir.path());
+        assert_eq!(csv[1][..2], ["1", "1"]);
+        let f_air_hz: f64 = csv[1][2].parse().unwrap();
+        let omega_bar =
+            2.0 * std::f64::consts::PI * f_air_hz * a_m * a_m / h * (rho / e2_pa).sqrt();
+        // Printed to four decimals.
+        assert!(
+            (omega_bar - printed).abs() <= 5e-5,
+            "a/h = {a_over_h}: {omega_bar} vs {printed}"
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 6);
+}
+
 #[test]
 fn modes_coupled_prints_wet_modes_sorted_with_their_dominant_dry_mode() {
     let dir = tempfile::tempdir().unwrap();

@@ -6,6 +6,11 @@
 //!   comparison, the paper's theory (Appendix A: no rotatory inertia, k = 5/6).
 //! - NAFEMS' simply-supported thin square plate (a/h = 200), whose reference values are those
 //!   of classical plate theory: the paper's FSDT, and the classical closed form itself.
+//! - Mindlin plates: FSDT with rotatory inertia of thick isotropic square plates (h/a = 0.1,
+//!   0.2), Liew, Xiang & Kitipornchai (1993) at k = 5/6 and Hashemi & Arsanjani (2005) at
+//!   k = 0.86667.
+//! - Whitney & Pagano (1970): exact FSDT (rotatory inertia, k = 5/6) of the cross-ply
+//!   [0/90/90/0] square plate (E1/E2 = 40), ω̄ = ωa²/h·√(ρ/E2) at a/h = 2 to 100.
 //! - Reddy & Chao (1981), Table 6: the symmetric cross-ply [0/90/0] square plate (plies h/4,
 //!   h/2, h/4; E1/E2 = 40), ω̄ = ωa²/h·√(ρ/E2) at a/h = 5 to 50, against FSDT with rotatory
 //!   inertia (k = 5/6), and the paper's theory beside it.
@@ -42,6 +47,12 @@ const FV52_BEYOND_PRINT: [&str; 1] = ["4"];
 /// Reddy & Chao a/h whose transcribed value differs from FSDT with rotatory inertia by more than
 /// its printed digits: declared after the first run, with the measured gap as the cause.
 const REDDY_CHAO_BEYOND_PRINT: [f64; 4] = [5.0, 10.0, 25.0, 50.0];
+/// Mindlin-plate rows (`literature/mindlin_isotropic_frequencies.csv`, 1-based) whose printed λ
+/// differs from exact Navier FSDT by more than its printed digits: declared after the first run.
+/// Both are Liew, Xiang & Kitipornchai's (1993), one unit of the last digit off, in opposite
+/// directions; an independent re-derivation (the 3 × 3 Navier problem, in Python) gave our
+/// values, 19.06497 and 17.44859.
+const MINDLIN_BEYOND_PRINT: [usize; 2] = [1, 2];
 /// Leissa prints λ to four decimals.
 const LEISSA_HALF_UNIT: f64 = 5e-5;
 /// Leissa's aspect ratios a/b (Leissa 1973) and the first modes compared at each.
@@ -286,31 +297,33 @@ fn thin_plate(store: &ReferenceStore, checks: &mut CheckList) -> Result<Section,
     ))
 }
 
-/// The cross-ply laminate of `literature/reddy_chao_cross_ply_plate.csv` as four equal plies
-/// [0/90/90/0] (= [0/90/0] with plies h/4, h/2, h/4), on a square plate of side `side_m`.
-fn reddy_chao_plate(
+/// The cross-ply laminate of a `literature/*_cross_ply_plate.csv` (Reddy & Chao's [0/90/0] with
+/// plies h/4, h/2, h/4, or Whitney & Pagano's [0/90/90/0]: the same stack) as four equal plies
+/// [0/90/90/0], on a square plate of side `side_m`.
+fn cross_ply_plate(
     store: &ReferenceStore,
+    file: &str,
     side_m: f64,
     a_over_h: f64,
     rotary_inertia: bool,
     shear_correction: f64,
 ) -> Result<Plate, HarnessError> {
-    let file = "literature/reddy_chao_cross_ply_plate.csv";
     let t = store.table(file)?;
-    let (outer, inner) = (
-        t.number(0, "outer_ply_fraction_of_h")?,
-        t.number(0, "inner_ply_fraction_of_h")?,
-    );
-    if outer != 0.25 || inner != 0.5 {
+    let four_equal_plies = match t.text(0, "plies") {
+        Ok(plies) => plies == "0/90/90/0",
+        Err(_) => {
+            t.number(0, "outer_ply_fraction_of_h")? == 0.25
+                && t.number(0, "inner_ply_fraction_of_h")? == 0.5
+        }
+    };
+    if !four_equal_plies {
         return Err(InputError::Malformed {
             file: store.root.join(file),
-            message: format!(
-                "the case models the stack as four equal plies, which needs outer_ply_fraction_of_h = 0.25 and inner_ply_fraction_of_h = 0.5 (found {outer} and {inner})"
-            ),
+            message: "the case models the stack as four equal plies [0/90/90/0], which needs plies = 0/90/90/0, or outer_ply_fraction_of_h = 0.25 and inner_ply_fraction_of_h = 0.5".into(),
         }
         .into());
     }
-    let e2_pa = REDDY_CHAO_E2_PA;
+    let e2_pa = CROSS_PLY_E2_PA;
     let lamina = Lamina {
         e1_pa: t.number(0, "e1_over_e2")? * e2_pa,
         e2_pa,
@@ -328,25 +341,200 @@ fn reddy_chao_plate(
     Ok(Plate::new(
         side_m,
         side_m,
-        REDDY_CHAO_DENSITY_KG_PER_M3,
+        CROSS_PLY_DENSITY_KG_PER_M3,
         laminate,
         shear_correction,
     )
     .with_rotary_inertia(rotary_inertia))
 }
 
-/// E2 and ρ of the Reddy–Chao plate: ω̄ is dimensionless, so any values give the same ω̄.
-const REDDY_CHAO_E2_PA: f64 = 1e10;
-const REDDY_CHAO_DENSITY_KG_PER_M3: f64 = 1500.0;
+/// ω̄ = ωa²/h·√(ρ/E2) of the fundamental mode of a cross-ply plate built by `cross_ply_plate`.
+fn cross_ply_omega_bar(plate: &Plate) -> f64 {
+    let a = plate.length_x_m;
+    2.0 * PI * plate.frequency_in_air_hz(Mode { m: 1, n: 1 }) * a * a / plate.thickness_m()
+        * (plate.density_kg_per_m3 / plate.laminate.lamina.e2_pa).sqrt()
+}
 
-fn reddy_chao(store: &ReferenceStore, checks: &mut CheckList) -> Result<Section, HarnessError> {
+/// E2 and ρ of the cross-ply plates: ω̄ is dimensionless, so any values give the same ω̄.
+const CROSS_PLY_E2_PA: f64 = 1e10;
+const CROSS_PLY_DENSITY_KG_PER_M3: f64 = 1500.0;
+
+/// Whitney & Pagano (1970): exact FSDT (rotatory inertia, k = 5/6) of the symmetric cross-ply
+/// [0/90/90/0] square plate, ω̄ = ωa²/h·√(ρ/E2) from a/h = 2 to 100. Returns the section and the
+/// printed values by a/h, against which the Reddy & Chao transcription (the same stack) is read.
+fn whitney_pagano(
+    store: &ReferenceStore,
+    checks: &mut CheckList,
+) -> Result<(Section, Vec<(f64, PrintedValue)>), HarnessError> {
+    let file = "literature/whitney_pagano_cross_ply_frequencies.csv";
+    let plate_file = "literature/whitney_pagano_cross_ply_plate.csv";
+    let rows = store.table(file)?;
+    let shear_correction = store.table(plate_file)?.number(0, "shear_correction")?;
+    let side_m = 1.0;
+    let mut table = Table::new(&[
+        "a/h",
+        "ω̄ printed (FSDT)",
+        "ω̄ FSDT, rotary inertia",
+        "difference",
+        "ω̄ paper's theory (no rotary inertia)",
+        "gap",
+    ]);
+    let mut printed_by_a_over_h = Vec::new();
+    let mut worst_in_half_units = 0.0f64;
+    let (mut lo, mut hi, mut a_over_h_of_hi) = (f64::INFINITY, f64::NEG_INFINITY, f64::NAN);
+    for i in 0..rows.rows.len() {
+        let a_over_h = rows.number(i, "a_over_h")?;
+        let printed = rows.printed(i, "omega_bar")?;
+        let ours = cross_ply_omega_bar(&cross_ply_plate(
+            store,
+            plate_file,
+            side_m,
+            a_over_h,
+            true,
+            shear_correction,
+        )?);
+        let paper = cross_ply_omega_bar(&cross_ply_plate(
+            store,
+            plate_file,
+            side_m,
+            a_over_h,
+            false,
+            shear_correction,
+        )?);
+        worst_in_half_units =
+            worst_in_half_units.max((ours - printed.value).abs() / printed.half_unit);
+        let paper_gap = (paper - printed.value) / printed.value;
+        lo = lo.min(paper_gap);
+        if paper_gap > hi {
+            (hi, a_over_h_of_hi) = (paper_gap, a_over_h);
+        }
+        checks.add(Check {
+            name: format!(
+                "Whitney & Pagano [0/90/90/0] a/h = {a_over_h}: ω̄ = ωa²/h·√(ρ/E2), FSDT with rotary inertia"
+            ),
+            source: format!(
+                "Whitney & Pagano (1970), exact FSDT, as reproduced in Table 6 of Natarajan et al. (arXiv:1312.4032) and transcribed in saullocastro/panels (reference/{file}, a/h = {a_over_h})"
+            ),
+            computed: ours,
+            reference: printed.value,
+            unit: "–".into(),
+            tolerance: Tolerance::absolute(
+                printed.half_unit,
+                format!("printed to ±{}; the same theory (FSDT with rotatory inertia, k = 5/6), solved exactly by Navier", printed.half_unit),
+            ),
+            ..Check::default()
+        });
+        table.row(vec![
+            format!("{a_over_h}"),
+            printed.as_printed(),
+            format!("{ours:.4}"),
+            sig(ours - printed.value, 2),
+            format!("{paper:.4}"),
+            percent(paper_gap),
+        ]);
+        printed_by_a_over_h.push((a_over_h, printed));
+    }
+    let section = Section::new(
+        "Whitney & Pagano (1970): exact FSDT of the cross-ply [0/90/90/0] square plate, E1/E2 = 40",
+        vec![
+            Block::Table(table),
+            Block::Text(format!(
+                "\nThe printed values are exact FSDT with rotatory inertia, the theory of `rotary_inertia = true`: the largest difference is {} of the printed half unit. The paper's theory (Appendix A: no rotatory inertia) is {} to {} above them, the most at a/h = {}.\n",
+                sig(worst_in_half_units, 2),
+                percent(lo),
+                percent(hi),
+                a_over_h_of_hi
+            )),
+        ],
+    );
+    Ok((section, printed_by_a_over_h))
+}
+
+/// FSDT (Mindlin) frequencies of thick simply-supported isotropic square plates,
+/// λ = ωa²√(ρh/D), from two sources with different shear factors.
+fn mindlin_isotropic(
+    store: &ReferenceStore,
+    checks: &mut CheckList,
+) -> Result<Section, HarnessError> {
+    let file = "literature/mindlin_isotropic_frequencies.csv";
+    let rows = store.table(file)?;
+    let (a, e, rho) = (1.0, 70e9, 2700.0);
+    let mut table = Table::new(&[
+        "source",
+        "h/a",
+        "k",
+        "λ printed",
+        "λ FSDT, rotary inertia",
+        "difference",
+        "λ paper's theory (no rotary inertia)",
+        "gap",
+    ]);
+    for i in 0..rows.rows.len() {
+        let source = rows.text(i, "source")?.to_string();
+        let h_over_a = rows.number(i, "h_over_a")?;
+        let nu = rows.number(i, "poisson_ratio")?;
+        let k = rows.number(i, "shear_correction")?;
+        let printed = rows.printed(i, "lambda")?;
+        let h = h_over_a * a;
+        let d = e * h.powi(3) / (12.0 * (1.0 - nu * nu));
+        let lambda = |rotary_inertia: bool| {
+            let plate = Plate::new(a, a, rho, Laminate::isotropic(e, nu, h), k)
+                .with_rotary_inertia(rotary_inertia);
+            2.0 * PI * plate.frequency_in_air_hz(Mode { m: 1, n: 1 }) * a * a * (rho * h / d).sqrt()
+        };
+        let (ours, paper) = (lambda(true), lambda(false));
+        checks.add(Check {
+            name: format!("{source}, h/a = {h_over_a}, k = {}: λ = ωa²√(ρh/D), FSDT with rotary inertia", sig(k, 5)),
+            source: format!(
+                "{source} (FSDT), as reproduced in Table 2 of arXiv:2009.05597 and transcribed in saullocastro/panels (reference/{file}, row {})",
+                i + 1
+            ),
+            computed: ours,
+            reference: printed.value,
+            unit: "1".into(),
+            tolerance: Tolerance::absolute(
+                printed.half_unit,
+                format!("printed to ±{}; the same theory (Mindlin plate: FSDT with rotatory inertia), solved exactly by Navier", printed.half_unit),
+            ),
+            expected: if MINDLIN_BEYOND_PRINT.contains(&(i + 1)) {
+                Expected::KnownDiscrepancy {
+                    cause: format!(
+                        "source: {} from exact Navier FSDT with the same k, one unit of the last printed digit (the two rows of this source are off in opposite directions); Liew et al. (1993) solve by the pb-2 Ritz method, a numerical solution, and the transcription is second-hand; Hashemi & Arsanjani's exact values (k = 0.86667) are met to their digits",
+                        sig(printed.value - ours, 2)
+                    ),
+                }
+            } else {
+                Expected::Pass
+            },
+            ..Check::default()
+        });
+        table.row(vec![
+            source,
+            format!("{h_over_a}"),
+            sig(k, 5),
+            printed.as_printed(),
+            format!("{ours:.4}"),
+            sig(ours - printed.value, 2),
+            format!("{paper:.4}"),
+            percent((paper - printed.value) / printed.value),
+        ]);
+    }
+    Ok(Section::new(
+        "Mindlin plates: thick simply-supported isotropic square plates (h/a = 0.1, 0.2)",
+        vec![Block::Table(table)],
+    ))
+}
+
+fn reddy_chao(
+    store: &ReferenceStore,
+    checks: &mut CheckList,
+    exact_fsdt: &[(f64, PrintedValue)],
+) -> Result<Section, HarnessError> {
     let file = "literature/reddy_chao_cross_ply_frequencies.csv";
+    let plate_file = "literature/reddy_chao_cross_ply_plate.csv";
     let rows = store.table(file)?;
     let side_m = 1.0;
-    let omega_bar = |plate: &Plate| {
-        2.0 * PI * plate.frequency_in_air_hz(Mode { m: 1, n: 1 }) * side_m / plate.thickness_m()
-            * (REDDY_CHAO_DENSITY_KG_PER_M3 / REDDY_CHAO_E2_PA).sqrt()
-    };
+    let omega_bar = cross_ply_omega_bar;
     let mut table = Table::new(&[
         "a/h",
         "ω̄ transcribed",
@@ -371,22 +559,25 @@ fn reddy_chao(store: &ReferenceStore, checks: &mut CheckList) -> Result<Section,
             Ok(Row {
                 a_over_h,
                 printed: rows.printed(i, "omega_bar")?,
-                ours: omega_bar(&reddy_chao_plate(
+                ours: omega_bar(&cross_ply_plate(
                     store,
+                    plate_file,
                     side_m,
                     a_over_h,
                     true,
                     PAPER_SHEAR_CORRECTION,
                 )?),
-                paper: omega_bar(&reddy_chao_plate(
+                paper: omega_bar(&cross_ply_plate(
                     store,
+                    plate_file,
                     side_m,
                     a_over_h,
                     false,
                     PAPER_SHEAR_CORRECTION,
                 )?),
-                other_shear_factor: omega_bar(&reddy_chao_plate(
+                other_shear_factor: omega_bar(&cross_ply_plate(
                     store,
+                    plate_file,
                     side_m,
                     a_over_h,
                     true,
@@ -405,6 +596,31 @@ fn reddy_chao(store: &ReferenceStore, checks: &mut CheckList) -> Result<Section,
             message: "no rows".into(),
         }
         .into());
+    };
+    // The a/h both tables print, and how far the transcription is above Whitney & Pagano's
+    // exact FSDT of the same stack.
+    let shared: Vec<String> = rows
+        .iter()
+        .filter_map(|r| {
+            exact_fsdt
+                .iter()
+                .find(|(a_over_h, _)| *a_over_h == r.a_over_h)
+                .map(|(_, exact)| {
+                    format!(
+                        "{} at a/h = {}",
+                        percent((r.printed.value - exact.value) / exact.value),
+                        r.a_over_h
+                    )
+                })
+        })
+        .collect();
+    let against_exact = if shared.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "; at the a/h Whitney & Pagano (1970) also print for this stack, the transcription is above their exact FSDT values by {}, which the model meets to their printed digits",
+            shared.join(" and ")
+        )
     };
     let trend = format!(
         "{} at a/h = {} and {} at a/h = {}",
@@ -433,7 +649,7 @@ fn reddy_chao(store: &ReferenceStore, checks: &mut CheckList) -> Result<Section,
             expected: if REDDY_CHAO_BEYOND_PRINT.contains(&r.a_over_h) {
                 Expected::KnownDiscrepancy {
                     cause: format!(
-                        "source: the transcribed values are above exact Navier FSDT with rotatory inertia by a gap that grows as the plate thins ({trend}), which no shear or rotatory-inertia difference does (both fade as a/h grows), so the transcribed column is likely not the closed-form one (Reddy & Chao also tabulate finite elements); the original table was not consulted"
+                        "source: the transcribed values are above exact Navier FSDT with rotatory inertia by a gap that grows as the plate thins ({trend}), which no shear or rotatory-inertia difference does (both fade as a/h grows){against_exact}: the transcribed column is not exact FSDT, likely Reddy & Chao's finite-element one; the original table was not consulted"
                     ),
                 }
             } else {
@@ -457,14 +673,15 @@ fn reddy_chao(store: &ReferenceStore, checks: &mut CheckList) -> Result<Section,
         vec![
             Block::Table(table),
             Block::Text(format!(
-                "\nFSDT with rotatory inertia lies below the transcribed values by {}. Without rotatory inertia (the paper's Appendix A) the thickest plate (a/h = {}) is {} above FSDT with it. With k = π²/12 in place of 5/6 the gap widens to {} at a/h = {} and {} at a/h = {}, so the shear factor does not explain it either. The transcription is second-hand (reference/literature/README.md): the checks are kept, with the gap declared, until the printed table can be consulted.\n",
+                "\nFSDT with rotatory inertia lies below the transcribed values by {}. Without rotatory inertia (the paper's Appendix A) the thickest plate (a/h = {}) is {} above FSDT with it. With k = π²/12 in place of 5/6 the gap widens to {} at a/h = {} and {} at a/h = {}, so the shear factor does not explain it either{}. The transcription is second-hand (reference/literature/README.md): the checks are kept, with the gap declared, until the printed table can be consulted.\n",
                 trend,
                 thick.a_over_h,
                 percent((thick.paper - thick.ours) / thick.ours),
                 percent((thick.printed.value - thick.other_shear_factor) / thick.printed.value),
                 thick.a_over_h,
                 percent((thin.printed.value - thin.other_shear_factor) / thin.printed.value),
-                thin.a_over_h
+                thin.a_over_h,
+                against_exact
             )),
         ],
     ))
@@ -523,21 +740,27 @@ fn leissa(checks: &mut CheckList) -> Section {
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let mut checks = CheckList::new(NAME);
+    let fv52 = fv52(store, &mut checks)?;
+    let thin = thin_plate(store, &mut checks)?;
+    let mindlin = mindlin_isotropic(store, &mut checks)?;
+    let (whitney_pagano, exact_fsdt) = whitney_pagano(store, &mut checks)?;
     let sections = vec![
-        fv52(store, &mut checks)?,
-        thin_plate(store, &mut checks)?,
-        reddy_chao(store, &mut checks)?,
+        fv52,
+        thin,
+        mindlin,
+        whitney_pagano,
+        reddy_chao(store, &mut checks, &exact_fsdt)?,
         leissa(&mut checks),
     ];
     Ok(CaseOutput {
         name: NAME.into(),
         title: TITLE.into(),
-        reproduces: "The model's in-air frequencies against published plate benchmarks: NAFEMS FV52 (thick plate, 3-D), NAFEMS' thin simply-supported plate, and Leissa's classical closed form; rotatory inertia (`rotary_inertia = true`) on the thick plate."
+        reproduces: "The model's in-air frequencies against published plate benchmarks: NAFEMS FV52 (thick plate, 3-D), NAFEMS' thin simply-supported plate, Mindlin plates (Liew et al. 1993; Hashemi & Arsanjani 2005), Whitney & Pagano's exact FSDT of a cross-ply laminate, Reddy & Chao's laminate, and Leissa's classical closed form; rotatory inertia (`rotary_inertia = true`) on the thick plates."
             .into(),
         checks: checks.records,
         sections,
         notes: vec![
-            "The laminated benchmark (Reddy & Chao 1981) is second-hand: a first-hand printed table of exact FSDT frequencies of laminated plates (Reddy's textbook, Boscolo & Banerjee 2012) could not be consulted from this project's sources (reference/literature/README.md).".into(),
+            "Both laminated tables are second-hand (reference/literature/README.md). Whitney & Pagano's exact FSDT values come from a published table that reproduces them (Natarajan et al., arXiv:1312.4032, Table 6), as transcribed in the test suite of saullocastro/panels; the model meets all six to their printed digits. The Reddy & Chao transcription, of the same stack, is not met and is declared.".into(),
         ],
         ..CaseOutput::default()
     })
