@@ -25,6 +25,8 @@ pub struct TimingRow {
     /// Median wall time over the repeats \[s\], and the interquartile range.
     pub wall_s: f64,
     pub wall_iqr_s: f64,
+    /// The fastest repeat \[s\]: on a shared machine, the one least slowed by other work.
+    pub wall_fastest_s: f64,
     pub repeats: usize,
     pub ns_per_mode_step: f64,
     /// Max |w − w_ref| over the centre history / max |w_ref| (∞ if the run blew up).
@@ -41,6 +43,13 @@ pub struct TimingRow {
     /// "every step", or "output interval" when the exact scheme stepped from output to output
     /// (then `ns_per_mode_step` is the wall time over the Δt grid's mode-steps).
     pub stepping: &'static str,
+}
+
+impl TimingRow {
+    /// [`TimingRow::ns_per_mode_step`] of the fastest repeat.
+    pub fn ns_per_mode_step_fastest(&self) -> f64 {
+        self.wall_fastest_s * 1e9 / (self.steps as f64 * self.modes as f64)
+    }
 }
 
 /// The peak of the centre deflection, refined by a parabola through the discrete maximum.
@@ -190,6 +199,7 @@ pub fn measure(
         modes: system.modes.len(),
         wall_s: wall,
         wall_iqr_s: iqr,
+        wall_fastest_s: walls.iter().copied().fold(f64::INFINITY, f64::min),
         repeats: walls.len(),
         ns_per_mode_step: wall * 1e9 / (steps as f64 * system.modes.len() as f64),
         max_rel_err: f64::INFINITY,
@@ -333,6 +343,9 @@ pub struct BenchResults {
     pub added_mass: Vec<AddedMassTiming>,
     /// The machine's CPU ([`cpu_name`]).
     pub cpu: String,
+    /// The clock the timings ran at \[Hz\], measured after them ([`effective_clock_hz`]);
+    /// None off x86-64.
+    pub clock_hz: Option<f64>,
     /// The workloads of Table 5 with the paper's own times.
     pub workloads: Vec<Table5Workload>,
 }
@@ -353,6 +366,39 @@ pub fn cpu_name() -> String {
                 .map(|(_, v)| v.trim().to_string())
         })
         .unwrap_or_else(|| "unknown CPU".into())
+}
+
+/// The clock one core runs at now \[Hz\], as this process sees it: the fastest of a few timings
+/// of a chain of 10⁷ dependent register adds, of which an x86-64 core completes one per cycle. On a
+/// shared machine it also shows time lost to other work, as the timings do; None off x86-64.
+pub fn effective_clock_hz() -> Option<f64> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let chain = || {
+            let mut x: u64 = 0;
+            let one = std::hint::black_box(1u64);
+            for _ in 0..10_000 {
+                // SAFETY: register arithmetic only: no memory, stack or flags the compiler
+                // relies on.
+                unsafe {
+                    std::arch::asm!(".rept 1000", "add {x}, {one}", ".endr", x = inout(reg) x, one = in(reg) one, options(nomem, nostack));
+                }
+            }
+            std::hint::black_box(x)
+        };
+        let fastest = (0..5)
+            .map(|_| {
+                let t = Instant::now();
+                chain();
+                t.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min);
+        Some(1e7 / fastest)
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        None
+    }
 }
 
 /// Timings in all: 3 per Table 5 workload, 13 work-precision runs and the exact added mass.
@@ -487,6 +533,7 @@ pub fn run(
         work_precision: wp,
         added_mass,
         cpu: cpu_name(),
+        clock_hz: effective_clock_hz(),
         workloads: paper.table5.clone(),
     })
 }
@@ -505,6 +552,7 @@ mod tests {
                 wall_s: 0.25,
             }],
             cpu: "Test CPU @ 1 GHz".into(),
+            clock_hz: None,
             workloads: Vec::new(),
         };
         let md = crate::report::timing::timing_markdown(&b);
@@ -514,5 +562,7 @@ mod tests {
         );
         assert!(md.contains("| modal added-mass matrix | 250 |"), "{md}");
         assert!(!cpu_name().is_empty(), "{}", cpu_name());
+        #[cfg(target_arch = "x86_64")]
+        assert!(effective_clock_hz().is_some_and(|hz| hz.is_finite() && hz > 0.0));
     }
 }

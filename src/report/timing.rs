@@ -6,14 +6,13 @@ use crate::numfmt::sig;
 use crate::report::svg::{Panel, Series};
 use crate::schemes::Scheme;
 
-pub const CSV_HEADER: &str =
-    "workload,scheme,stepping,threads,time_step_s,steps,modes,wall_s,ns_per_mode_step,max_rel_err";
+pub const CSV_HEADER: &str = "workload,scheme,stepping,threads,time_step_s,steps,modes,wall_s,ns_per_mode_step,max_rel_err,wall_fastest_s,ns_per_mode_step_fastest";
 
 pub fn to_csv(rows: &[TimingRow]) -> String {
     let mut out = format!("{CSV_HEADER}\n");
     for r in rows {
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.workload,
             r.scheme.name(),
             r.stepping,
@@ -23,7 +22,9 @@ pub fn to_csv(rows: &[TimingRow]) -> String {
             r.modes,
             sig(r.wall_s, 4),
             sig(r.ns_per_mode_step, 4),
-            sig(r.max_rel_err, 3)
+            sig(r.max_rel_err, 3),
+            sig(r.wall_fastest_s, 4),
+            sig(r.ns_per_mode_step_fastest(), 4)
         ));
     }
     out
@@ -39,11 +40,11 @@ fn error_cell(r: &TimingRow, err: f64) -> String {
 
 fn rows_md(rows: &[TimingRow]) -> String {
     let mut md = String::from(
-        "| workload | scheme | stepping | threads | Δt [s] | duration [ms] | steps | modes | wall median [ms] | IQR [ms] | repeats | ns per mode-step | max rel. error (history) | peak rel. error |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| workload | scheme | stepping | threads | Δt [s] | duration [ms] | steps | modes | wall median [ms] | IQR [ms] | repeats | ns per mode-step | fastest [ms] | ns per mode-step, fastest | max rel. error (history) | peak rel. error |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         md.push_str(&format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             r.workload,
             r.scheme.name(),
             r.stepping,
@@ -56,6 +57,8 @@ fn rows_md(rows: &[TimingRow]) -> String {
             sig(r.wall_iqr_s * 1e3, 2),
             r.repeats,
             sig(r.ns_per_mode_step, 3),
+            sig(r.wall_fastest_s * 1e3, 4),
+            sig(r.ns_per_mode_step_fastest(), 3),
             error_cell(r, r.max_rel_err),
             error_cell(r, r.peak_rel_err)
         ));
@@ -88,6 +91,42 @@ fn thread_counts(b: &BenchResults) -> String {
     }
 }
 
+/// The one-thread kernels on the thin-CFRP workload (issue 12's target: ≤ 0.6 ns per mode-step),
+/// median and fastest repeat, and in cycles at the measured clock.
+fn kernel_summary(b: &BenchResults) -> String {
+    let lines: Vec<String> = b
+        .table5
+        .iter()
+        .filter(|r| {
+            r.workload == "thin_cfrp"
+                && r.threads == 1
+                && r.stepping == "every step"
+                && matches!(r.scheme, Scheme::Nsfd | Scheme::Exact)
+        })
+        .map(|r| {
+            let cycles = b.clock_hz.map_or(String::new(), |hz| {
+                format!(
+                    " ({} cycles at the measured clock)",
+                    sig(r.ns_per_mode_step_fastest() * hz / 1e9, 3)
+                )
+            });
+            format!(
+                "{} {} ns per mode-step (median), {} fastest{cycles}",
+                r.scheme.name(),
+                sig(r.ns_per_mode_step, 3),
+                sig(r.ns_per_mode_step_fastest(), 3)
+            )
+        })
+        .collect();
+    if lines.is_empty() {
+        return String::new();
+    }
+    format!(
+        "\n**Kernels, one thread, thin CFRP, every step:** {}. The median includes the time other work on a shared machine takes from the run; the fastest repeat is the least disturbed.\n",
+        lines.join("; ")
+    )
+}
+
 /// `report/TIMING.md`.
 pub fn timing_markdown(b: &BenchResults) -> String {
     let mut md = String::from(
@@ -96,9 +135,18 @@ pub fn timing_markdown(b: &BenchResults) -> String {
     );
     md.insert_str(
         md.find("## Table 5").unwrap_or(0),
-        &format!("CPU: {}; threads used: {}.\n\n", b.cpu, thread_counts(b)),
+        &format!(
+            "CPU: {}; threads used: {}{}.\n\n",
+            b.cpu,
+            thread_counts(b),
+            b.clock_hz.map_or(String::new(), |hz| format!(
+                "; clock measured after the timings: {} GHz (a chain of dependent register adds, one per cycle)",
+                sig(hz / 1e9, 3)
+            ))
+        ),
     );
     md.push_str(&rows_md(&b.table5));
+    md.push_str(&kernel_summary(b));
     md.push_str(&format!(
         "\nRK4 is explicit and the stiffest modes (Greenspon added mass of mode (23,23): Df ≈ 1e10 1/s) make it unstable at 0.1 µs: \
          it is timed over its first {RK4_UNSTABLE_STEPS} steps only, and its error is infinite. NSFD and exact use precomputed \
