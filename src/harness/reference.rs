@@ -180,6 +180,23 @@ impl ReferenceTable {
             .ok_or_else(|| self.cell_error(row, column, "a finite number"))
     }
 
+    /// A cell as a finite number that `admissible` accepts; otherwise an error naming the file,
+    /// line, column and value, and what was `expected` (e.g. "a length > 0").
+    pub fn number_where(
+        &self,
+        row: usize,
+        column: &str,
+        admissible: impl Fn(f64) -> bool,
+        expected: &str,
+    ) -> Result<f64, InputError> {
+        let v = self.number(row, column)?;
+        if admissible(v) {
+            Ok(v)
+        } else {
+            Err(self.cell_error(row, column, expected))
+        }
+    }
+
     /// Index of the first row whose `column` equals `value`.
     pub fn find(&self, column: &str, value: &str) -> Result<usize, InputError> {
         let c = self.column(column)?;

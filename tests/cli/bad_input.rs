@@ -401,6 +401,69 @@ fn validate_error(file: &str, text: &[u8], needles: &[&str]) {
     );
 }
 
+/// `run CASE` on a copy of the reference data with `file` replaced: exit 2 with every needle.
+fn run_case_error(case: &str, file: &str, text: &[u8], needles: &[&str]) {
+    let (_dir, root) = reference_with(file, text);
+    let out = bin()
+        .args(["run", case, "--reference", root.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{file}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "`{n}` not in: {err}");
+    }
+}
+
+/// Impossible plate parameters in the literature benchmarks are input errors naming the file,
+/// line, column and value (they once ran, and a negative thickness even passed its check).
+#[test]
+fn literature_reference_with_impossible_parameters() {
+    let refused = |file: &str, text: &[u8], needles: &[&str]| {
+        run_case_error("literature", file, text, needles)
+    };
+    let wp = "literature/whitney_pagano_cross_ply_frequencies.csv";
+    refused(
+        wp,
+        bundled(wp).replacen("\n10,", "\n0,", 1).as_bytes(),
+        &[
+            "whitney_pagano_cross_ply_frequencies.csv:4",
+            "column `a_over_h`",
+            "value `0`",
+        ],
+    );
+    let mindlin = "literature/mindlin_isotropic_frequencies.csv";
+    let text = bundled(mindlin);
+    refused(
+        mindlin,
+        text.replacen("2005,0.1,", "2005,-0.1,", 1).as_bytes(),
+        &[
+            "mindlin_isotropic_frequencies.csv:4",
+            "column `h_over_a`",
+            "value `-0.1`",
+        ],
+    );
+    refused(
+        mindlin,
+        text.replacen("2005,0.1,0.3,", "2005,0.1,0.7,", 1)
+            .as_bytes(),
+        &["column `poisson_ratio`", "value `0.7`", "(-1, 0.5)"],
+    );
+    let plate = "literature/nafems_fv52_plate.csv";
+    refused(
+        plate,
+        bundled(plate)
+            .replacen("10.0,1.0,", "10.0,-1.0,", 1)
+            .as_bytes(),
+        &[
+            "nafems_fv52_plate.csv:2",
+            "column `thickness_m`",
+            "value `-1.0`",
+        ],
+    );
+}
+
 #[test]
 fn reference_csv_corpus() {
     let t3 = "paper/table3_frequencies.csv";

@@ -74,12 +74,23 @@ struct Benchmark {
 impl Benchmark {
     fn load(store: &ReferenceStore, file: &str) -> Result<Benchmark, HarnessError> {
         let t = store.table(file)?;
+        let side_m = t.number_where(0, "length_m", positive, "a length > 0")?;
         Ok(Benchmark {
-            side_m: t.number(0, "length_m")?,
-            thickness_m: t.number(0, "thickness_m")?,
-            youngs_modulus_pa: t.number(0, "youngs_modulus_gpa")? * 1e9,
-            poisson_ratio: t.number(0, "poisson_ratio")?,
-            density_kg_per_m3: t.number(0, "density_kg_per_m3")?,
+            side_m,
+            thickness_m: t.number_where(
+                0,
+                "thickness_m",
+                |h| h > 0.0 && h < side_m,
+                "a thickness > 0 and below length_m",
+            )?,
+            youngs_modulus_pa: t.number_where(
+                0,
+                "youngs_modulus_gpa",
+                positive,
+                "a modulus > 0",
+            )? * 1e9,
+            poisson_ratio: t.number_where(0, "poisson_ratio", isotropic_poisson, POISSON_RANGE)?,
+            density_kg_per_m3: t.number_where(0, "density_kg_per_m3", positive, "a density > 0")?,
         })
     }
 
@@ -117,8 +128,8 @@ fn printed_rows(table: &ReferenceTable) -> Result<Vec<Printed>, HarnessError> {
             Ok(Printed {
                 mode_number: table.text(i, "mode")?.to_string(),
                 mode: Mode {
-                    m: table.number(i, "m")? as u32,
-                    n: table.number(i, "n")? as u32,
+                    m: table.number_where(i, "m", half_wave_count, HALF_WAVES)? as u32,
+                    n: table.number_where(i, "n", half_wave_count, HALF_WAVES)? as u32,
                 },
                 f_hz: table.printed(i, "f_hz")?,
             })
@@ -324,13 +335,21 @@ fn cross_ply_plate(
         .into());
     }
     let e2_pa = CROSS_PLY_E2_PA;
+    let ratio = |column: &str| t.number_where(0, column, positive, "a modulus ratio > 0");
+    let e1_over_e2 = ratio("e1_over_e2")?;
     let lamina = Lamina {
-        e1_pa: t.number(0, "e1_over_e2")? * e2_pa,
+        e1_pa: e1_over_e2 * e2_pa,
         e2_pa,
-        nu12: t.number(0, "nu12")?,
-        g12_pa: t.number(0, "g12_over_e2")? * e2_pa,
-        g13_pa: t.number(0, "g13_over_e2")? * e2_pa,
-        g23_pa: t.number(0, "g23_over_e2")? * e2_pa,
+        // Positive-definite lamina compliance, as the scenario requires.
+        nu12: t.number_where(
+            0,
+            "nu12",
+            |nu| nu.abs() < e1_over_e2.sqrt(),
+            "|nu12| < sqrt(e1_over_e2) for a physical lamina",
+        )?,
+        g12_pa: ratio("g12_over_e2")? * e2_pa,
+        g13_pa: ratio("g13_over_e2")? * e2_pa,
+        g23_pa: ratio("g23_over_e2")? * e2_pa,
     };
     let h = side_m / a_over_h;
     let laminate = Laminate {
@@ -355,6 +374,23 @@ fn cross_ply_omega_bar(plate: &Plate) -> f64 {
         * (plate.density_kg_per_m3 / plate.laminate.lamina.e2_pa).sqrt()
 }
 
+/// What the reference parameters must be: a plate the model can be asked about.
+fn positive(x: f64) -> bool {
+    x > 0.0
+}
+fn isotropic_poisson(nu: f64) -> bool {
+    -1.0 < nu && nu < 0.5
+}
+const POISSON_RANGE: &str = "a Poisson ratio in (-1, 0.5)";
+fn shear_factor(k: f64) -> bool {
+    k > 0.0 && k <= 1.0
+}
+const SHEAR_FACTOR_RANGE: &str = "a shear correction factor in (0, 1]";
+fn half_wave_count(x: f64) -> bool {
+    (1.0..=1000.0).contains(&x) && x.fract() == 0.0
+}
+const HALF_WAVES: &str = "a whole number of half-waves from 1 to 1000";
+
 /// E2 and ρ of the cross-ply plates: ω̄ is dimensionless, so any values give the same ω̄.
 const CROSS_PLY_E2_PA: f64 = 1e10;
 const CROSS_PLY_DENSITY_KG_PER_M3: f64 = 1500.0;
@@ -369,7 +405,12 @@ fn whitney_pagano(
     let file = "literature/whitney_pagano_cross_ply_frequencies.csv";
     let plate_file = "literature/whitney_pagano_cross_ply_plate.csv";
     let rows = store.table(file)?;
-    let shear_correction = store.table(plate_file)?.number(0, "shear_correction")?;
+    let shear_correction = store.table(plate_file)?.number_where(
+        0,
+        "shear_correction",
+        shear_factor,
+        SHEAR_FACTOR_RANGE,
+    )?;
     let side_m = 1.0;
     let mut table = Table::new(&[
         "a/h",
@@ -383,7 +424,8 @@ fn whitney_pagano(
     let mut worst_in_half_units = 0.0f64;
     let (mut lo, mut hi, mut a_over_h_of_hi) = (f64::INFINITY, f64::NEG_INFINITY, f64::NAN);
     for i in 0..rows.rows.len() {
-        let a_over_h = rows.number(i, "a_over_h")?;
+        let a_over_h =
+            rows.number_where(i, "a_over_h", positive, "a side-to-thickness ratio > 0")?;
         let printed = rows.printed(i, "omega_bar")?;
         let ours = cross_ply_omega_bar(&cross_ply_plate(
             store,
@@ -471,9 +513,14 @@ fn mindlin_isotropic(
     ]);
     for i in 0..rows.rows.len() {
         let source = rows.text(i, "source")?.to_string();
-        let h_over_a = rows.number(i, "h_over_a")?;
-        let nu = rows.number(i, "poisson_ratio")?;
-        let k = rows.number(i, "shear_correction")?;
+        let h_over_a = rows.number_where(
+            i,
+            "h_over_a",
+            |r| r > 0.0 && r < 1.0,
+            "a thickness-to-side ratio in (0, 1)",
+        )?;
+        let nu = rows.number_where(i, "poisson_ratio", isotropic_poisson, POISSON_RANGE)?;
+        let k = rows.number_where(i, "shear_correction", shear_factor, SHEAR_FACTOR_RANGE)?;
         let printed = rows.printed(i, "lambda")?;
         let h = h_over_a * a;
         let d = e * h.powi(3) / (12.0 * (1.0 - nu * nu));
@@ -555,7 +602,8 @@ fn reddy_chao(
     }
     let rows: Vec<Row> = (0..rows.rows.len())
         .map(|i| {
-            let a_over_h = rows.number(i, "a_over_h")?;
+            let a_over_h =
+                rows.number_where(i, "a_over_h", positive, "a side-to-thickness ratio > 0")?;
             Ok(Row {
                 a_over_h,
                 printed: rows.printed(i, "omega_bar")?,
