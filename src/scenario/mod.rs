@@ -168,6 +168,7 @@ impl Scenario {
             Some("exponential") => parse_structure_kind::<ExponentialLoad>(
                 file,
                 text,
+                table,
                 &v,
                 structure.as_deref(),
                 material.as_deref(),
@@ -175,6 +176,7 @@ impl Scenario {
             Some("step") => parse_structure_kind::<StepLoad>(
                 file,
                 text,
+                table,
                 &v,
                 structure.as_deref(),
                 material.as_deref(),
@@ -182,6 +184,7 @@ impl Scenario {
             Some("tnt") => parse_structure_kind::<TntLoad>(
                 file,
                 text,
+                table,
                 &v,
                 structure.as_deref(),
                 material.as_deref(),
@@ -189,6 +192,7 @@ impl Scenario {
             _ => parse_structure_kind::<Absent>(
                 file,
                 text,
+                table,
                 &v,
                 structure.as_deref(),
                 material.as_deref(),

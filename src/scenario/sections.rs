@@ -247,29 +247,39 @@ impl Validator<'_> {
 pub(super) fn parse_structure_kind<L: LoadSection>(
     file: &Path,
     text: &str,
+    table: toml::Table,
     v: &Validator,
     structure: Option<&str>,
     material: Option<&str>,
 ) -> Result<Scenario, InputError> {
     match (structure, material) {
-        (Some("rigid"), _) => parse_typed::<L, RigidSection>(file, text, v),
+        (Some("rigid"), _) => parse_typed::<L, RigidSection>(file, text, table, v),
         (Some("plate"), Some("isotropic")) => {
-            parse_typed::<L, PlateSection<IsotropicMaterial>>(file, text, v)
+            parse_typed::<L, PlateSection<IsotropicMaterial>>(file, text, table, v)
         }
-        (Some("plate"), _) => parse_typed::<L, PlateSection<LaminateMaterial>>(file, text, v),
-        _ => parse_typed::<L, Absent>(file, text, v),
+        (Some("plate"), _) => {
+            parse_typed::<L, PlateSection<LaminateMaterial>>(file, text, table, v)
+        }
+        _ => parse_typed::<L, Absent>(file, text, table, v),
     }
 }
 
+/// `text`, already parsed into `table` for its kinds, as the typed sections. The table is
+/// deserialized directly (the text is not parsed a second time); only if that fails is the text
+/// parsed again, for the error message with its line, column and excerpt of the file.
 fn parse_typed<L: LoadSection, S: StructureSection>(
     file: &Path,
     text: &str,
+    table: toml::Table,
     v: &Validator,
 ) -> Result<Scenario, InputError> {
-    let raw: Shell<L, S> = toml::from_str(text).map_err(|e| InputError::Malformed {
-        file: file.to_path_buf(),
-        message: e.to_string().trim_end().to_string(),
-    })?;
+    let raw: Shell<L, S> = match table.try_into() {
+        Ok(raw) => raw,
+        Err(_) => toml::from_str(text).map_err(|e| InputError::Malformed {
+            file: file.to_path_buf(),
+            message: e.to_string().trim_end().to_string(),
+        })?,
+    };
     let fluid_model = match raw.fluid.as_ref().and_then(|f| f.model.as_deref()) {
         None | Some("daa1") => FluidModel::Daa1,
         Some("retarded") => FluidModel::Retarded,
