@@ -389,16 +389,21 @@ fn validate_error(file: &str, text: &[u8], needles: &[&str]) {
         ])
         .output()
         .unwrap();
+    assert_input_error(&out, file, needles);
+    assert!(
+        !out_dir.exists(),
+        "no half-written report after an input error"
+    );
+}
+
+/// Exit 2, no panic, and every needle in the message.
+fn assert_input_error(out: &std::process::Output, file: &str, needles: &[&str]) {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{file}: {err}");
     assert!(!err.contains("panicked"), "{err}");
     for n in needles {
         assert!(err.contains(n), "`{n}` not in: {err}");
     }
-    assert!(
-        !out_dir.exists(),
-        "no half-written report after an input error"
-    );
 }
 
 /// `run CASE` on a copy of the reference data with `file` replaced: exit 2 with every needle.
@@ -408,12 +413,7 @@ fn run_case_error(case: &str, file: &str, text: &[u8], needles: &[&str]) {
         .args(["run", case, "--reference", root.to_str().unwrap()])
         .output()
         .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{file}: {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    for n in needles {
-        assert!(err.contains(n), "`{n}` not in: {err}");
-    }
+    assert_input_error(&out, file, needles);
 }
 
 /// Impossible plate parameters in the literature benchmarks are input errors naming the file,
