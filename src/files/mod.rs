@@ -55,6 +55,26 @@ pub(crate) fn process_alive(pid: u32) -> bool {
     pid == std::process::id() || Path::new(&format!("/proc/{pid}")).exists()
 }
 
+/// Swap the directory entries `a` and `b` in one atomic step (Linux `renameat2` with
+/// `RENAME_EXCHANGE`; both must exist). Ok(false) where the system or file system cannot
+/// (other systems, or a file system without the flag): the caller falls back to a rename.
+pub(crate) fn exchange(a: &Path, b: &Path) -> std::io::Result<bool> {
+    #[cfg(any(target_os = "linux", target_os = "android"))]
+    {
+        use rustix::fs::{CWD, RenameFlags, renameat_with};
+        match renameat_with(CWD, a, CWD, b, RenameFlags::EXCHANGE) {
+            Ok(()) => return Ok(true),
+            Err(e)
+                if e == rustix::io::Errno::INVAL
+                    || e == rustix::io::Errno::NOSYS
+                    || e == rustix::io::Errno::OPNOTSUPP => {}
+            Err(e) => return Err(e.into()),
+        }
+    }
+    let _ = (a, b);
+    Ok(false)
+}
+
 /// The folder that holds `path` ("." for a bare file name).
 pub(crate) fn parent_folder(path: &Path) -> PathBuf {
     match path.parent() {

@@ -5,8 +5,15 @@
 //! - an existing file is replaced only if it is a previous output of the same command (its first
 //!   line is that command's header, or it is listed in the folder's manifest by the caller);
 //! - the bytes go to a temporary file in the same folder (`.NAME.undex-daa-PID-XXXX.tmp`), which
-//!   is removed on any error or interrupt and renamed over the target only when complete, so a
-//!   reader sees the old file or the whole new one;
+//!   is removed on any error or interrupt and put in place only when complete, so a reader sees
+//!   the old file or the whole new one;
+//! - the file put in place is the one checked: a previous output is swapped with the new one in
+//!   one atomic exchange (Linux), and removed only if it is still ours by the rule that admitted
+//!   it when the run began (its first line; for a file known from a manifest, the same device,
+//!   inode, modification and creation time), else it is swapped back and the run refused; where there was no file, the new one
+//!   is moved in only if none has appeared meanwhile. (Elsewhere, a plain rename.) The exchange
+//!   is also cheaper: ext4 starts writing the new file back at once when a rename replaces a
+//!   file (`auto_da_alloc`), 0.1-0.3 ms here, and an exchange does not;
 //! - temporary files left by a killed run (SIGKILL cannot be caught) are removed by the next run
 //!   into the same folder: only files with our name pattern, whose process is gone, and whose
 //!   content starts with the command's header (or is empty).
@@ -28,6 +35,44 @@ pub enum Ownership<'a> {
 pub struct OutputFile {
     target: PathBuf,
     temp: tempfile::NamedTempFile,
+    found: Found,
+}
+
+/// What was at the target when the output was prepared.
+#[derive(Debug, Clone, PartialEq)]
+enum Found {
+    Nothing,
+    /// A previous output, recognised by its first line (this header) or, for
+    /// [`Ownership::Known`], by its [`identity`] (Unix; None elsewhere).
+    Output {
+        header: Option<String>,
+        identity: Option<FileIdentity>,
+    },
+}
+
+/// A file's device and inode numbers, modification time (s, ns) and creation time (where the
+/// file system records it): the numbers name it whatever its path, and the times tell it from a
+/// later file given the same freed inode, or from itself rewritten since. (Not the
+/// status-change time: the exchange itself changes that.)
+type FileIdentity = (u64, u64, i64, i64, Option<std::time::SystemTime>);
+
+fn identity(meta: &std::fs::Metadata) -> Option<FileIdentity> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        Some((
+            meta.dev(),
+            meta.ino(),
+            meta.mtime(),
+            meta.mtime_nsec(),
+            meta.created().ok(),
+        ))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = meta;
+        None
+    }
 }
 
 /// Follow a symlink at `path` to the file it names (relative links are resolved against the
@@ -65,7 +110,7 @@ impl OutputFile {
     /// the first line, so a leftover temporary file is recognisable as ours.
     pub fn create(path: &Path, ownership: Ownership) -> Result<OutputFile, OutputError> {
         let target = resolve_symlink(path)?;
-        match std::fs::symlink_metadata(&target) {
+        let found = match std::fs::symlink_metadata(&target) {
             Ok(meta) => {
                 if !meta.is_file() {
                     let kind = if meta.is_dir() {
@@ -88,10 +133,17 @@ impl OutputFile {
                         ),
                     ));
                 }
+                Found::Output {
+                    header: match ownership {
+                        Ownership::FirstLine(header) => Some(header.to_string()),
+                        Ownership::Known => None,
+                    },
+                    identity: identity(&meta),
+                }
             }
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Found::Nothing,
             Err(e) => return Err(OutputError::write(&target, e)),
-        }
+        };
         let folder = parent_folder(&target);
         let name = target
             .file_name()
@@ -122,9 +174,16 @@ impl OutputFile {
                 .map_err(|e| OutputError::write(temp.path(), e))?;
         }
         if let Ownership::FirstLine(header) = ownership {
-            writeln!(temp.as_file_mut(), "{header}").map_err(|e| OutputError::write(&target, e))?;
+            // One write (`writeln!` on the unbuffered file made two system calls).
+            temp.as_file_mut()
+                .write_all(format!("{header}\n").as_bytes())
+                .map_err(|e| OutputError::write(&target, e))?;
         }
-        Ok(OutputFile { target, temp })
+        Ok(OutputFile {
+            target,
+            temp,
+            found,
+        })
     }
 
     /// The file that will be written.
@@ -132,17 +191,58 @@ impl OutputFile {
         &self.target
     }
 
-    /// Finish: flush and rename the temporary file over the target.
+    /// Finish: flush, and put the temporary file in place of the target (module doc): swapped
+    /// with the previous output that was checked, or moved in where there was none. Refused,
+    /// with the target left as it is, if another file has taken its place during the run.
     pub fn commit(mut self) -> Result<PathBuf, OutputError> {
         self.temp
             .as_file_mut()
             .flush()
             .map_err(|e| OutputError::write(&self.target, e))?;
         let target = self.target.clone();
-        self.temp
-            .persist(&target)
-            .map_err(|e| OutputError::write(&target, e.error))?;
-        Ok(target)
+        let changed = |what: &str| {
+            OutputError::refused(
+                &target,
+                format!("{what} while this run was writing it, so it is not ours to replace: it is left as it is and the new output was not written; run again"),
+            )
+        };
+        match self.found {
+            Found::Output { header, identity: checked } => {
+                let write_error = |e| OutputError::write(&target, e);
+                if !super::exchange(self.temp.path(), &target).map_err(write_error)? {
+                    // No exchange here: a plain rename over the target.
+                    self.temp
+                        .persist(&target)
+                        .map_err(|e| OutputError::write(&target, e.error))?;
+                    return Ok(target);
+                }
+                // The temporary name now holds what was at the target.
+                // Still ours by the rule that admitted it: its first line, or its identity.
+                let swapped_out = self.temp.path();
+                let still_checked = std::fs::symlink_metadata(swapped_out).is_ok_and(|m| {
+                    m.is_file()
+                        && match &header {
+                            Some(header) => first_line(swapped_out).as_ref() == Some(header),
+                            None => identity(&m) == checked,
+                        }
+                });
+                if !still_checked {
+                    super::exchange(self.temp.path(), &target).map_err(write_error)?;
+                    return Err(changed("was replaced by another file"));
+                }
+                // The previous output goes; if its removal fails, the leftover (our name, our
+                // header) is removed by the next run into this folder.
+                let _ = self.temp.close();
+                Ok(target)
+            }
+            Found::Nothing => match self.temp.persist_noclobber(&target) {
+                Ok(_) => Ok(target),
+                Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => {
+                    Err(changed("was created by another program"))
+                }
+                Err(e) => Err(OutputError::write(&target, e.error)),
+            },
+        }
     }
 }
 
@@ -228,6 +328,68 @@ mod tests {
             .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
             .collect();
         assert_eq!(names.len(), 2, "{names:?}");
+    }
+
+    fn names_in(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+            .collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn a_file_put_at_the_target_during_the_run_is_left_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("out.csv");
+        // A previous output, replaced by a user's file while the run writes.
+        std::fs::write(&p, format!("{HEADER}\n1,2\n")).unwrap();
+        let mut f = OutputFile::create(&p, Ownership::FirstLine(HEADER)).unwrap();
+        writeln!(f, "3,4").unwrap();
+        std::fs::remove_file(&p).unwrap();
+        std::fs::write(&p, "my data\n").unwrap();
+        let e = f.commit().err().unwrap().to_string();
+        assert!(e.contains("was replaced by another file"), "{e}");
+        assert!(e.contains("left as it is"), "{e}");
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "my data\n");
+        assert_eq!(names_in(dir.path()), ["out.csv"]);
+        // No file at first; one appears while the run writes.
+        let q = dir.path().join("new.csv");
+        let mut f = OutputFile::create(&q, Ownership::FirstLine(HEADER)).unwrap();
+        writeln!(f, "3,4").unwrap();
+        std::fs::write(&q, "their data\n").unwrap();
+        let e = f.commit().err().unwrap().to_string();
+        assert!(e.contains("was created by another program"), "{e}");
+        assert_eq!(std::fs::read_to_string(&q).unwrap(), "their data\n");
+        assert_eq!(names_in(dir.path()), ["new.csv", "out.csv"]);
+        // The previous output itself, rewritten in place, is still the file checked: replaced.
+        std::fs::write(&p, format!("{HEADER}\n5,6\n")).unwrap();
+        let mut f = OutputFile::create(&p, Ownership::FirstLine(HEADER)).unwrap();
+        writeln!(f, "7,8").unwrap();
+        f.commit().unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "t_s,w_m\n7,8\n");
+        assert_eq!(names_in(dir.path()), ["new.csv", "out.csv"]);
+        // A file known from a manifest (no header rule) is recognised by its identity: replaced
+        // if unchanged, left alone if another file (here with another modification time) has
+        // taken its place.
+        let k = dir.path().join("TIMING.md");
+        std::fs::write(&k, "old timing\n").unwrap();
+        let mut f = OutputFile::create(&k, Ownership::Known).unwrap();
+        writeln!(f, "new timing").unwrap();
+        f.commit().unwrap();
+        assert_eq!(std::fs::read_to_string(&k).unwrap(), "new timing\n");
+        let mut f = OutputFile::create(&k, Ownership::Known).unwrap();
+        writeln!(f, "newer timing").unwrap();
+        std::fs::remove_file(&k).unwrap();
+        let user = std::fs::File::create(&k).unwrap();
+        let an_hour_ago = std::time::SystemTime::now() - std::time::Duration::from_secs(3600);
+        user.set_modified(an_hour_ago).unwrap();
+        drop(user);
+        let e = f.commit().err().unwrap().to_string();
+        assert!(e.contains("was replaced by another file"), "{e}");
+        assert_eq!(std::fs::read_to_string(&k).unwrap(), "");
+        assert_eq!(names_in(dir.path()), ["TIMING.md", "new.csv", "out.csv"]);
     }
 
     #[test]

@@ -363,23 +363,6 @@ pub struct Written {
     pub warnings: Vec<String>,
 }
 
-fn exchange(staging: &Path, target: &Path) -> std::io::Result<bool> {
-    #[cfg(any(target_os = "linux", target_os = "android"))]
-    {
-        use rustix::fs::{CWD, RenameFlags, renameat_with};
-        match renameat_with(CWD, staging, CWD, target, RenameFlags::EXCHANGE) {
-            Ok(()) => return Ok(true),
-            Err(e)
-                if e == rustix::io::Errno::INVAL
-                    || e == rustix::io::Errno::NOSYS
-                    || e == rustix::io::Errno::OPNOTSUPP => {}
-            Err(e) => return Err(e.into()),
-        }
-    }
-    let _ = (staging, target);
-    Ok(false)
-}
-
 /// Replace the report in `dir` by `files` (relative paths) as one atomic step (module doc).
 pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written, OutputError> {
     let (target, state) = inspect(dir, REPORT_MARKER)?;
@@ -472,7 +455,7 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
             warnings,
         });
     }
-    let swapped = exchange(&staging, &target).map_err(|e| OutputError::write(&target, e))?;
+    let swapped = super::exchange(&staging, &target).map_err(|e| OutputError::write(&target, e))?;
     if !swapped {
         // Two renames: the report folder is absent between them.
         let retired = parent.join(format!(
