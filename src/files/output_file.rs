@@ -203,11 +203,16 @@ impl OutputFile {
         let changed = |what: &str| {
             OutputError::refused(
                 &target,
-                format!("{what} while this run was writing it, so it is not ours to replace: it is left as it is and the new output was not written; run again"),
+                format!(
+                    "{what} while this run was writing it, so it is not ours to replace: it is left as it is and the new output was not written; run again"
+                ),
             )
         };
         match self.found {
-            Found::Output { header, identity: checked } => {
+            Found::Output {
+                header,
+                identity: checked,
+            } => {
                 let write_error = |e| OutputError::write(&target, e);
                 if !super::exchange(self.temp.path(), &target).map_err(write_error)? {
                     // No exchange here: a plain rename over the target.
