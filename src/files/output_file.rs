@@ -199,6 +199,7 @@ impl OutputFile {
             .as_file_mut()
             .flush()
             .map_err(|e| OutputError::write(&self.target, e))?;
+        super::test_pause("output_complete");
         let target = self.target.clone();
         let changed = |what: &str| {
             OutputError::refused(

@@ -365,6 +365,77 @@ fn simulate_out_writes_regular_files_only_and_replaces_only_its_own_output() {
 }
 
 #[test]
+fn a_file_put_at_the_output_path_during_a_run_is_not_replaced() {
+    use std::io::{BufRead, BufReader};
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = write(dir.path(), "s.toml", &example("steel_step.toml"));
+    let out = dir.path().join("w.csv");
+    // `simulate` paused with its output complete, just before putting it in place; meanwhile
+    // the path gets another file: first where an earlier output was, then where there was none.
+    let run_and_replace_meanwhile = |replace: &dyn Fn()| {
+        let mut child = bin()
+            .arg("simulate")
+            .arg(&scenario)
+            .arg("--out")
+            .arg(&out)
+            .env("UNDEX_DAA_TEST_PAUSE_AT", "output_complete")
+            .env("UNDEX_DAA_TEST_PAUSE_MS", "2000")
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut lines = BufReader::new(child.stderr.take().unwrap()).lines();
+        let mut rest = String::new();
+        loop {
+            let line = lines
+                .next()
+                .expect("simulate ended before the pause")
+                .unwrap();
+            if line == "paused at output_complete" {
+                break;
+            }
+        }
+        replace();
+        for line in lines {
+            rest += &(line.unwrap() + "\n");
+        }
+        (child.wait().unwrap().code(), rest)
+    };
+    assert_eq!(
+        bin()
+            .arg("simulate")
+            .arg(&scenario)
+            .arg("--out")
+            .arg(&out)
+            .status()
+            .unwrap()
+            .code(),
+        Some(0)
+    );
+    let (code, err) = run_and_replace_meanwhile(&|| {
+        std::fs::remove_file(&out).unwrap();
+        std::fs::write(&out, "my own data\n").unwrap();
+    });
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("was replaced by another file"), "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "my own data\n");
+    std::fs::remove_file(&out).unwrap();
+    let (code, err) = run_and_replace_meanwhile(&|| std::fs::write(&out, "their data\n").unwrap());
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("was created by another program"), "{err}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "their data\n");
+    let mut names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["s.toml", "w.csv"],
+        "no temporary file is left behind"
+    );
+}
+
+#[test]
 fn an_interrupted_or_failed_simulate_leaves_no_temporary_file() {
     let dir = tempfile::tempdir().unwrap();
     // A long run (about 10 s of stepping), stopped by SIGTERM: no output, no temporary file.
