@@ -10,10 +10,11 @@
 //! - the file put in place is the one checked: a previous output is swapped with the new one in
 //!   one atomic exchange (Linux), and removed only if it is still ours by the rule that admitted
 //!   it when the run began (its first line; for a file known from a manifest, the same device,
-//!   inode, modification and creation time), else it is swapped back and the run refused; where there was no file, the new one
-//!   is moved in only if none has appeared meanwhile. (Elsewhere, a plain rename.) The exchange
-//!   is also cheaper: ext4 starts writing the new file back at once when a rename replaces a
-//!   file (`auto_da_alloc`), 0.1-0.3 ms here, and an exchange does not;
+//!   inode, modification and creation time), else it is swapped back and the run refused; where
+//!   there was no file (or it was removed during the run), the new one is moved in only if none
+//!   has appeared meanwhile. Elsewhere than Linux, a plain rename. The exchange is also cheaper:
+//!   a rename over a file makes ext4 start writing the new one back at once (`auto_da_alloc`),
+//!   0.2-0.6 ms of a 2-3 ms `simulate` here, and an exchange does not;
 //! - temporary files left by a killed run (SIGKILL cannot be caught) are removed by the next run
 //!   into the same folder: only files with our name pattern, whose process is gone, and whose
 //!   content starts with the command's header (or is empty).
@@ -201,55 +202,68 @@ impl OutputFile {
             .map_err(|e| OutputError::write(&self.target, e))?;
         super::test_pause("output_complete");
         let target = self.target.clone();
-        let changed = |what: &str| {
-            OutputError::refused(
-                &target,
-                format!(
-                    "{what} while this run was writing it, so it is not ours to replace: it is left as it is and the new output was not written; run again"
-                ),
-            )
+        let Found::Output {
+            header,
+            identity: checked,
+        } = self.found
+        else {
+            return put_new(self.temp, target);
         };
-        match self.found {
-            Found::Output {
-                header,
-                identity: checked,
-            } => {
-                let write_error = |e| OutputError::write(&target, e);
-                if !super::exchange(self.temp.path(), &target).map_err(write_error)? {
-                    // No exchange here: a plain rename over the target.
-                    self.temp
-                        .persist(&target)
-                        .map_err(|e| OutputError::write(&target, e.error))?;
-                    return Ok(target);
-                }
-                // The temporary name now holds what was at the target.
-                // Still ours by the rule that admitted it: its first line, or its identity.
-                let swapped_out = self.temp.path();
-                let still_checked = std::fs::symlink_metadata(swapped_out).is_ok_and(|m| {
-                    m.is_file()
-                        && match &header {
-                            Some(header) => first_line(swapped_out).as_ref() == Some(header),
-                            None => identity(&m) == checked,
-                        }
-                });
-                if !still_checked {
-                    super::exchange(self.temp.path(), &target).map_err(write_error)?;
-                    return Err(changed("was replaced by another file"));
-                }
-                // The previous output goes; if its removal fails, the leftover (our name, our
-                // header) is removed by the next run into this folder.
-                let _ = self.temp.close();
-                Ok(target)
+        let exchanged = match super::exchange(self.temp.path(), &target) {
+            Ok(exchanged) => exchanged,
+            // The earlier output was removed during the run: the path is free again.
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return put_new(self.temp, target);
             }
-            Found::Nothing => match self.temp.persist_noclobber(&target) {
-                Ok(_) => Ok(target),
-                Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => {
-                    Err(changed("was created by another program"))
-                }
-                Err(e) => Err(OutputError::write(&target, e.error)),
-            },
+            Err(e) => return Err(OutputError::write(&target, e)),
+        };
+        if !exchanged {
+            // No exchange on this system or file system: a plain rename over the target.
+            self.temp
+                .persist(&target)
+                .map_err(|e| OutputError::write(&target, e.error))?;
+            return Ok(target);
         }
+        // The temporary name now holds what was at the target. Still ours by the rule that
+        // admitted it: its first line, or its identity?
+        let swapped_out = self.temp.path();
+        let still_ours = std::fs::symlink_metadata(swapped_out).is_ok_and(|m| {
+            m.is_file()
+                && match &header {
+                    Some(header) => first_line(swapped_out).as_ref() == Some(header),
+                    None => identity(&m) == checked,
+                }
+        });
+        if !still_ours {
+            super::exchange(swapped_out, &target).map_err(|e| OutputError::write(&target, e))?;
+            return Err(changed_meanwhile(&target, "was replaced by another file"));
+        }
+        // The earlier output goes; if its removal fails, the leftover (our name, our header)
+        // is removed by the next run into this folder.
+        let _ = self.temp.close();
+        Ok(target)
     }
+}
+
+/// Move `temp` to `target`, which was free when the run began, unless a file has appeared there.
+fn put_new(temp: tempfile::NamedTempFile, target: PathBuf) -> Result<PathBuf, OutputError> {
+    match temp.persist_noclobber(&target) {
+        Ok(_) => Ok(target),
+        Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => {
+            Err(changed_meanwhile(&target, "was created by another program"))
+        }
+        Err(e) => Err(OutputError::write(&target, e.error)),
+    }
+}
+
+/// The refusal when another file took the target's place during the run.
+fn changed_meanwhile(target: &Path, what: &str) -> OutputError {
+    OutputError::refused(
+        target,
+        format!(
+            "{what} while this run was writing it, so it is not ours to replace: it is left as it is and the new output was not written; run again"
+        ),
+    )
 }
 
 impl Write for OutputFile {
@@ -368,6 +382,14 @@ mod tests {
         let e = f.commit().err().unwrap().to_string();
         assert!(e.contains("was created by another program"), "{e}");
         assert_eq!(std::fs::read_to_string(&q).unwrap(), "their data\n");
+        assert_eq!(names_in(dir.path()), ["new.csv", "out.csv"]);
+        // The previous output removed during the run: the path is free, the output goes there.
+        std::fs::write(&p, format!("{HEADER}\n1,2\n")).unwrap();
+        let mut f = OutputFile::create(&p, Ownership::FirstLine(HEADER)).unwrap();
+        writeln!(f, "5,6").unwrap();
+        std::fs::remove_file(&p).unwrap();
+        f.commit().unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "t_s,w_m\n5,6\n");
         assert_eq!(names_in(dir.path()), ["new.csv", "out.csv"]);
         // The previous output itself, rewritten in place, is still the file checked: replaced.
         std::fs::write(&p, format!("{HEADER}\n5,6\n")).unwrap();
