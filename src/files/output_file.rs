@@ -246,13 +246,18 @@ impl OutputFile {
 }
 
 /// Move `temp` to `target`, which was free when the run began, unless a file has appeared there.
+/// Where the no-replace move itself is not possible (tempfile falls back to a hard link, which
+/// some file systems, e.g. FAT, do not have), a plain rename, as before this check existed.
 fn put_new(temp: tempfile::NamedTempFile, target: PathBuf) -> Result<PathBuf, OutputError> {
     match temp.persist_noclobber(&target) {
         Ok(_) => Ok(target),
         Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => {
             Err(changed_meanwhile(&target, "was created by another program"))
         }
-        Err(e) => Err(OutputError::write(&target, e.error)),
+        Err(e) => match e.file.persist(&target) {
+            Ok(_) => Ok(target),
+            Err(e) => Err(OutputError::write(&target, e.error)),
+        },
     }
 }
 
