@@ -4,8 +4,10 @@
 //! - [`input`]: scenario and reference files are read only if they are regular files (or
 //!   symlinks to one), and only up to a stated size, so a FIFO or `/dev/zero` fails at once.
 //! - [`output_file`]: one output file (`simulate --out`), written through a temporary file in the
-//!   same folder that is removed on any failure and renamed into place only when complete; an
-//!   existing file is replaced only if it is a previous output of the same command.
+//!   same folder that is removed on any failure and put in place only when complete; an existing
+//!   file is replaced only if it is a previous output of the same command, checked when the run
+//!   begins and again as it is swapped out (one atomic exchange), so a file put there during the
+//!   run is never replaced.
 //! - [`owned_folder`]: output folders (`validate --out`, `bench --out`), marked as ours by a
 //!   manifest of the files we wrote; a non-empty folder without a marker is refused, and in a
 //!   marked folder only the listed files are replaced. `validate` swaps the whole report in with
