@@ -252,7 +252,7 @@ fn put_new(temp: tempfile::NamedTempFile, target: PathBuf) -> Result<PathBuf, Ou
     match temp.persist_noclobber(&target) {
         Ok(_) => Ok(target),
         Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => {
-            Err(changed_meanwhile(&target, "was created by another program"))
+            Err(changed_meanwhile(&target, "was created by another process"))
         }
         Err(e) => match e.file.persist(&target) {
             Ok(_) => Ok(target),
@@ -385,7 +385,7 @@ mod tests {
         writeln!(f, "3,4").unwrap();
         std::fs::write(&q, "their data\n").unwrap();
         let e = f.commit().err().unwrap().to_string();
-        assert!(e.contains("was created by another program"), "{e}");
+        assert!(e.contains("was created by another process"), "{e}");
         assert_eq!(std::fs::read_to_string(&q).unwrap(), "their data\n");
         assert_eq!(names_in(dir.path()), ["new.csv", "out.csv"]);
         // The previous output removed during the run: the path is free, the output goes there.

@@ -421,7 +421,7 @@ fn a_file_put_at_the_output_path_during_a_run_is_not_replaced() {
     std::fs::remove_file(&out).unwrap();
     let (code, err) = run_and_replace_meanwhile(&|| std::fs::write(&out, "their data\n").unwrap());
     assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("was created by another program"), "{err}");
+    assert!(err.contains("was created by another process"), "{err}");
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "their data\n");
     let mut names: Vec<String> = std::fs::read_dir(dir.path())
         .unwrap()
