@@ -266,7 +266,7 @@ fn changed_meanwhile(target: &Path, what: &str) -> OutputError {
     OutputError::refused(
         target,
         format!(
-            "{what} while this run was writing it, so it is not ours to replace: it is left as it is and the new output was not written; run again"
+            "{what} while this run was writing it: it is left as it is, and the new output was not written (run again)"
         ),
     )
 }
