@@ -40,7 +40,7 @@ pub struct OutputFile {
 }
 
 /// What was at the target when the output was prepared.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 enum Found {
     Nothing,
     /// A previous output, recognised by its first line (this header) or, for
