@@ -9,6 +9,7 @@ use crate::paper::{self, Paper, Table5Workload};
 use crate::schemes::Scheme;
 use crate::schemes::eigen::EigenSolution;
 use crate::schemes::{ModalStates, Stepper, stability};
+use crate::simulate::SimulationError;
 use crate::simulate::Solver;
 use crate::simulate::{History, simulate_with};
 use statrs::statistics::{Data, Median, OrderStatistics};
@@ -111,7 +112,11 @@ pub fn output_every(time_step_s: f64) -> u64 {
 
 /// Wall times of the bare step loop, for a scheme that is unstable at this step (its cost per
 /// step is still a fact worth timing; its output is not a result and is discarded).
-fn time_unstable_steps(system: &ModalSystem, solver: &Solver, repeats: usize) -> Vec<f64> {
+fn time_unstable_steps(
+    system: &ModalSystem,
+    solver: &Solver,
+    repeats: usize,
+) -> Result<Vec<f64>, SimulationError> {
     let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s);
     (0..repeats.max(1))
         .map(|_| {
@@ -120,9 +125,14 @@ fn time_unstable_steps(system: &ModalSystem, solver: &Solver, repeats: usize) ->
             let t0 = Instant::now();
             for n in 0..steps {
                 stepper.step(system, &mut st, n as f64 * solver.time_step_s);
+                if n % 4096 == 4095 && crate::files::interrupt::requested() {
+                    return Err(SimulationError::Interrupted {
+                        t_s: n as f64 * solver.time_step_s,
+                    });
+                }
             }
             std::hint::black_box(&st);
-            t0.elapsed().as_secs_f64()
+            Ok(t0.elapsed().as_secs_f64())
         })
         .collect()
 }
@@ -132,7 +142,7 @@ fn time_runs(
     solver: &Solver,
     repeats: usize,
     threads: usize,
-) -> (History, Vec<f64>) {
+) -> Result<(History, Vec<f64>), SimulationError> {
     let mut walls = Vec::with_capacity(repeats);
     let mut last = None;
     let control = crate::simulate::RunControl {
@@ -141,11 +151,12 @@ fn time_runs(
     };
     for _ in 0..repeats.max(1) {
         let t0 = Instant::now();
-        let h = simulate_with(system, solver, &[], control).expect("valid bench run");
+        // Checked stable before; an interrupt (Ctrl-C) ends the bench with an error.
+        let h = simulate_with(system, solver, &[], control)?;
         walls.push(t0.elapsed().as_secs_f64());
         last = Some(h);
     }
-    (last.expect("at least one run"), walls)
+    Ok((last.expect("at least one run"), walls))
 }
 
 /// Time one configuration and measure its error against the eigen-decomposition solution.
@@ -162,7 +173,7 @@ pub fn measure(
     every_step: bool,
     exact_output_interval: bool,
     threads: usize,
-) -> TimingRow {
+) -> Result<TimingRow, SimulationError> {
     let solver = Solver {
         exact_output_interval,
         scheme,
@@ -177,9 +188,9 @@ pub fn measure(
     };
     let unstable = stability::check(scheme, system, time_step_s).err();
     let (h, walls) = match unstable {
-        Some(_) => (None, time_unstable_steps(system, &solver, repeats)),
+        Some(_) => (None, time_unstable_steps(system, &solver, repeats)?),
         None => {
-            let (h, w) = time_runs(system, &solver, repeats, threads);
+            let (h, w) = time_runs(system, &solver, repeats, threads)?;
             (Some(h), w)
         }
     };
@@ -214,7 +225,7 @@ pub fn measure(
         },
     };
     let Some(h) = h else {
-        return row;
+        return Ok(row);
     };
     // The history error on at most ~5000 evenly spaced samples (the reference is costly).
     let stride = (h.samples.len() / 5000).max(1);
@@ -238,7 +249,7 @@ pub fn measure(
         .fold(0.0, f64::max)
         / scale;
     let peak = refined_peak(&h);
-    TimingRow {
+    Ok(TimingRow {
         max_rel_err: if max_err.is_finite() {
             max_err
         } else {
@@ -250,7 +261,7 @@ pub fn measure(
             f64::INFINITY
         },
         ..row
-    }
+    })
 }
 
 /// One timed step of the exact added mass (issue 10) on the thick CFRP plate's 144 modes.
@@ -401,6 +412,15 @@ pub fn effective_clock_hz() -> Option<f64> {
     }
 }
 
+/// Why `bench` stopped: its inputs, or a run that was stopped (an interrupt).
+#[derive(Debug, thiserror::Error)]
+pub enum BenchError {
+    #[error(transparent)]
+    Input(#[from] InputError),
+    #[error(transparent)]
+    Run(#[from] SimulationError),
+}
+
 /// Timings in all: 3 per Table 5 workload, 13 work-precision runs and the exact added mass.
 pub const MEASUREMENTS: usize = 2 * 4 + 13 + 1;
 
@@ -409,7 +429,7 @@ pub fn run(
     paper: &Paper,
     repeats: usize,
     progress: &dyn Fn(usize),
-) -> Result<BenchResults, InputError> {
+) -> Result<BenchResults, BenchError> {
     let done = std::cell::Cell::new(0);
     let tick = || {
         done.set(done.get() + 1);
@@ -437,7 +457,7 @@ pub fn run(
                     false,
                     false,
                     threads,
-                ));
+                )?);
             }
             tick();
         }
@@ -454,7 +474,7 @@ pub fn run(
             false,
             true,
             1,
-        ));
+        )?);
         tick();
         let short = RK4_UNSTABLE_STEPS as f64 * paper::TIME_STEP_S;
         table5.push(measure(
@@ -469,7 +489,7 @@ pub fn run(
             false,
             false,
             1,
-        ));
+        )?);
         tick();
     }
     // The work-precision sweep runs on the thick plate (past its peak at 0.33 ms).
@@ -491,7 +511,7 @@ pub fn run(
             true,
             false,
             1,
-        ));
+        )?);
         tick();
     }
     for dt in [2e-6, 1e-6, 5e-7, 2e-7, 1e-7] {
@@ -507,7 +527,7 @@ pub fn run(
             true,
             false,
             1,
-        ));
+        )?);
         tick();
     }
     for dt in [2e-10, 1e-10] {
@@ -523,7 +543,7 @@ pub fn run(
             true,
             false,
             1,
-        ));
+        )?);
         tick();
     }
     let added_mass = time_exact_added_mass(paper, repeats);

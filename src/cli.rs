@@ -15,7 +15,7 @@ use undex_daa::harness::{self, CaseOutput};
 use undex_daa::model::plate::mode_frequencies;
 use undex_daa::numfmt::sig;
 use undex_daa::report;
-use undex_daa::scenario::Scenario;
+use undex_daa::scenario::{Scenario, SetupFor};
 use undex_daa::simulate::{self, RunControl};
 
 const EXAMPLES: &str = "Examples:
@@ -117,23 +117,99 @@ pub type ExitCode = i32;
 /// fewer fresh pages and the few more write calls weigh the same.
 const WRITE_BUFFER_BYTES: usize = 1 << 14;
 
+/// A line on standard error. A write error there (a closed or full stderr) is ignored, not a
+/// panic as in `eprintln!`: there is nowhere left to report it, and the exit status still tells.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+pub(crate) use say;
+
 /// Buffered standard output whose every error is reported.
-struct Stdout(std::io::BufWriter<std::io::Stdout>);
+struct Stdout {
+    out: std::io::BufWriter<std::io::Stdout>,
+    checked: bool,
+}
+
+/// An error unless standard output is open for writing. Rust's standard output takes writes that
+/// fail with EBADF as done, so a command with its output opened for reading only
+/// (`1</dev/null`) would exit 0 having written nothing. A closed standard output (`>&-`) is
+/// reopened by Rust's start-up code on `/dev/null` for reading and writing (`O_RDWR`), which a
+/// shell's `> /dev/null` never does (`O_WRONLY`): that pair is taken as closed.
+pub fn check_stdout_writable() -> anyhow::Result<()> {
+    #[cfg(unix)]
+    {
+        use rustix::fs::{OFlags, fcntl_getfl, fstat, stat};
+        let closed = || {
+            anyhow::anyhow!(
+                "standard output is closed (`>&-`): nothing could be written (redirect it to a file, or use --out where the command has it)"
+            )
+        };
+        let mode = fcntl_getfl(std::io::stdout()).map_err(|_| closed())? & OFlags::RWMODE;
+        if mode == OFlags::RDWR
+            && let (Ok(out), Ok(null)) = (fstat(std::io::stdout()), stat("/dev/null"))
+            && (out.st_rdev, out.st_mode & 0o170000) == (null.st_rdev, null.st_mode & 0o170000)
+        {
+            return Err(closed());
+        }
+        if mode != OFlags::WRONLY && mode != OFlags::RDWR {
+            anyhow::bail!(
+                "standard output is not open for writing (e.g. `1</dev/null`): nothing could be written (redirect it to a file, or use --out where the command has it)"
+            );
+        }
+    }
+    Ok(())
+}
 
 impl Stdout {
     fn new() -> Stdout {
-        Stdout(std::io::BufWriter::with_capacity(
-            WRITE_BUFFER_BYTES,
-            std::io::stdout(),
-        ))
+        Stdout {
+            out: std::io::BufWriter::with_capacity(WRITE_BUFFER_BYTES, std::io::stdout()),
+            checked: false,
+        }
+    }
+    /// The writer, once standard output is known to be writable.
+    fn writer(&mut self) -> anyhow::Result<&mut std::io::BufWriter<std::io::Stdout>> {
+        if !self.checked {
+            check_stdout_writable()?;
+            self.checked = true;
+        }
+        Ok(&mut self.out)
     }
     fn print(&mut self, text: &str) -> anyhow::Result<()> {
-        self.0
+        self.writer()?
             .write_all(text.as_bytes())
             .context("writing to standard output")
     }
     fn finish(mut self) -> anyhow::Result<()> {
-        self.0.flush().context("writing to standard output")
+        self.out.flush().context("writing to standard output")
+    }
+}
+
+/// What a failed parse prints, and the exit status: `--help` and `--version` go to standard
+/// output (exit 0, or 2 with a message if it cannot be written: closed, read-only or full), a
+/// usage error to standard error (exit 2).
+pub fn usage(e: clap::Error) -> ExitCode {
+    if e.use_stderr() {
+        let _ = e.print();
+        return e.exit_code();
+    }
+    let text = e.render().to_string();
+    let written = check_stdout_writable().and_then(|()| {
+        let mut out = std::io::stdout().lock();
+        out.write_all(text.as_bytes())
+            .and_then(|()| out.flush())
+            .context("writing to standard output")
+    });
+    match written {
+        Ok(()) => 0,
+        Err(e) if is_closed_pipe(&e) => 0,
+        Err(e) => {
+            say!("error: {e:#}");
+            2
+        }
     }
 }
 
@@ -192,7 +268,7 @@ fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
 
 fn print_warnings(warnings: &[String]) {
     for w in warnings {
-        eprintln!("warning: {w}");
+        say!("warning: {w}");
     }
 }
 
@@ -208,7 +284,7 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             print_warnings(&written.warnings);
             for o in &outputs {
                 for r in o.checks.iter().filter(|r| !r.status.as_expected()) {
-                    eprintln!(
+                    say!(
                         "{}: {} / {}: ours {} vs reference {}; reproduce: `undex-daa run {}` or `cargo test {}`",
                         r.status.label(),
                         o.name,
@@ -225,7 +301,7 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
                 .iter()
                 .map(|o| o.checks.iter().filter(|r| !r.status.as_expected()).count())
                 .sum();
-            eprintln!(
+            say!(
                 "{total} checks in {} cases; {bad} not as expected; report written to {}",
                 outputs.len(),
                 written.folder.display()
@@ -285,8 +361,8 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
                     ),
                 ];
                 let w =
-                    owned_folder::write_files(&dir, owned_folder::BENCH_MARKER, "bench", &files)?;
-                eprintln!("timing written to {}", w.folder.display());
+                    owned_folder::write_folder(&dir, owned_folder::BENCH_MARKER, "bench", &files)?;
+                say!("timing written to {}", w.folder.display());
             }
             if csv {
                 let mut rows = results.table5.clone();
@@ -305,6 +381,11 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             let s = Scenario::load(&scenario)?;
             print_warnings(&s.warnings());
             let (plate, modes) = s.plate_for_modes()?;
+            s.check_setup_work(if coupled {
+                SetupFor::ModesCoupled
+            } else {
+                SetupFor::Modes
+            })?;
             let not_finite = |what: String| {
                 anyhow::anyhow!(
                     "{}: {what} is not a finite positive number: the inputs are outside what double precision can represent for this model",
@@ -387,6 +468,7 @@ fn simulate_command(
         return retarded_command(&s, file, out);
     }
     let (wave, structure, solver) = s.simulation()?;
+    s.check_setup_work(SetupFor::Run)?;
     print_warnings(&s.warnings());
     let system = undex_daa::model::daa1::ModalSystem::of_structure(s.fluid, wave, structure);
     let system = if s.baffle { system.baffled() } else { system };
@@ -396,7 +478,7 @@ fn simulate_command(
     let steps = simulate::check_run(&system, &solver).map_err(named)?;
     // The paper's step rule, Sec. 2.1, for this case (on stderr: stdout is the CSV).
     let rule = system.paper_step_rule_s();
-    eprintln!(
+    say!(
         "{}: {} modes, {} steps of {} s with {}; the paper's rule Δt ≤ π/(200ω) = {} s for the fundamental mode{}",
         scenario.display(),
         system.modes.len(),
@@ -437,12 +519,12 @@ fn simulate_command(
                 .with_context(|| format!("{}: cannot write", path.display()))?;
             drop(w);
             let target = f.commit()?;
-            eprintln!("written to {}", target.display());
+            say!("written to {}", target.display());
             summary
         }
         None => {
             out.print(&format!("{}\n", simulate::CSV_HEADER))?;
-            let w = &mut out.0;
+            let w = out.writer()?;
             let mut line = String::with_capacity(128);
             simulate::run(&system, &solver, &[], control, |row, _| {
                 line.clear();
@@ -453,8 +535,8 @@ fn simulate_command(
         }
     };
     bar.finish_and_clear();
-    for line in summary_lines(&s, &system, &summary) {
-        eprintln!("{line}");
+    for line in summary_lines(&s, &system, &solver, &summary) {
+        say!("{line}");
     }
     Ok(())
 }
@@ -511,7 +593,7 @@ fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> an
             f.write_all(text.as_bytes())
                 .with_context(|| format!("{}: cannot write", path.display()))?;
             let target = f.commit()?;
-            eprintln!("written to {}", target.display());
+            say!("written to {}", target.display());
         }
         None => {
             out.print(&format!("{}\n", simulate::CSV_HEADER))?;
@@ -541,27 +623,33 @@ fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> an
             modes_per_direction.pow(2)
         ),
     };
-    eprintln!(
+    say!(
         "{}: exact acoustics of {what} (retarded Rayleigh integral), {steps} steps of {} s",
         s.file.display(),
         sig(solver.time_step_s, 4)
     );
-    eprintln!(
+    say!(
         "peak |w| = {} m at t = {} s (over all {steps} time steps)",
         sig(w, 4),
         sig(t, 4)
     );
     if let Some(first) = history.iter().find(|x| x.cavitating) {
-        eprintln!(
+        say!(
             "cavitation first clamped the pressure at t = {} s",
             sig(first.t_s, 4)
         );
     }
+    if w > 0.0 && t >= (steps as f64 - 0.5) * solver.time_step_s {
+        say!("warning: {}", simulate::peak_at_end_warning(t));
+    }
     if let undex_daa::scenario::RetardedStructure::Plate { plate, .. } = &structure {
+        if let Some(w) = simulate::decay_warning(plate, wave.decay_time_s()) {
+            say!("warning: {w}");
+        }
         let ratio = w / plate.thickness_m();
-        eprintln!("w_max/h = {}", sig(ratio, 4));
+        say!("w_max/h = {}", sig(ratio, 4));
         if ratio > undex_daa::model::plate::SMALL_DEFLECTION_LIMIT {
-            eprintln!(
+            say!(
                 "warning: w_max/h = {} exceeds {}, the limit of the linear small-deflection theory (Sec. 5.1: results are valid only up to w_max/h ≤ 0.5; beyond it geometric nonlinearity, not modelled, takes over)",
                 sig(ratio, 3),
                 undex_daa::model::plate::SMALL_DEFLECTION_LIMIT
@@ -574,6 +662,7 @@ fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> an
 fn sweep_command(scenario: &std::path::Path, dir: &std::path::Path) -> anyhow::Result<()> {
     let s = Scenario::load(scenario)?;
     let (inputs, grid) = s.sweep_inputs()?;
+    s.check_setup_work(SetupFor::Run)?;
     print_warnings(&s.warnings());
     let (charges, standoffs) = (grid.charge_mass_kg.values(), grid.standoff_m.values());
     let total = charges.len() * standoffs.len();
@@ -602,16 +691,24 @@ fn sweep_command(scenario: &std::path::Path, dir: &std::path::Path) -> anyhow::R
                 .into_bytes(),
         ),
     ];
-    let w = owned_folder::write_files(dir, owned_folder::SWEEP_MARKER, "sweep", &files)?;
-    let invalid = points.iter().filter(|p| !p.valid).count();
-    eprintln!(
-        "{}: {total} points ({} charges × {} standoffs) on {threads} threads in {} s; {invalid} outside the model's validity (w_max/h > {} or τ/T0 < {}); written to {}",
+    let w = owned_folder::write_folder(dir, owned_folder::SWEEP_MARKER, "sweep", &files)?;
+    let count = |f: &dyn Fn(undex_daa::sweep::InvalidReason) -> bool| {
+        points
+            .iter()
+            .filter(|p| p.invalid_reason.is_some_and(f))
+            .count()
+    };
+    let invalid = count(&|_| true);
+    let large = count(&|r| r.large_deflection());
+    let cavitation = count(&|r| r.cavitation());
+    say!(
+        "{}: {total} points ({} charges × {} standoffs) on {threads} threads in {} s; {invalid} outside the model's validity ({large} with w_max/h > {}, {cavitation} with τ/T0 < {}, T0 = 1/(4 f0)); written to {}",
         scenario.display(),
         charges.len(),
         standoffs.len(),
         sig(started.elapsed().as_secs_f64(), 3),
         undex_daa::model::plate::SMALL_DEFLECTION_LIMIT,
-        undex_daa::sweep::MIN_DECAY_OVER_PERIOD,
+        undex_daa::model::plate::MIN_DECAY_OVER_T0,
         w.folder.display()
     );
     Ok(())
@@ -622,6 +719,7 @@ fn sweep_command(scenario: &std::path::Path, dir: &std::path::Path) -> anyhow::R
 fn summary_lines(
     s: &Scenario,
     system: &undex_daa::model::daa1::ModalSystem,
+    solver: &simulate::Solver,
     summary: &simulate::RunSummary,
 ) -> Vec<String> {
     use undex_daa::model::daa1::Structure;
@@ -667,8 +765,17 @@ fn summary_lines(
                     undex_daa::model::plate::SMALL_DEFLECTION_LIMIT
                 ));
             }
+            if let Some(w) = simulate::decay_warning(plate, system.wave.decay_time_s()) {
+                lines.push(format!("warning: {w}"));
+            }
         }
         _ => lines.push("rigid plate: no thickness is given, so w_max/h is not computed".into()),
+    }
+    if summary.peak_at_end(solver) {
+        lines.push(format!(
+            "warning: {}",
+            simulate::peak_at_end_warning(summary.peak_time_s)
+        ));
     }
     lines
 }

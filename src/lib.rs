@@ -51,6 +51,7 @@ pub mod harness;
 pub mod model;
 pub mod numfmt;
 pub mod paper;
+pub mod parallel;
 pub mod report;
 pub mod scenario;
 pub mod schemes;

@@ -2,16 +2,19 @@
 
 mod cli;
 
-use clap::Parser;
+use clap::Parser as _;
 
 fn main() {
     undex_daa::files::interrupt::install();
-    let parsed = cli::Cli::parse();
+    let parsed = match cli::Cli::try_parse() {
+        Ok(parsed) => parsed,
+        Err(e) => std::process::exit(cli::usage(e)),
+    };
     let code = match cli::execute(parsed) {
         Ok(code) => code,
         Err(e) if cli::is_closed_pipe(&e) => 0,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            cli::say!("error: {e:#}");
             if undex_daa::files::interrupt::requested() {
                 130
             } else {

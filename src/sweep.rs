@@ -4,23 +4,65 @@
 //! the result is outside the model's validity as the paper states it:
 //!
 //! - w_max/h > 0.5: the linear small-deflection theory no longer holds (Sec. 5.1, conclusions);
-//! - τ/T0 < 2.1, T0 the plate's in-air fundamental period: the region where the paper finds
-//!   cavitation, which the plate model does not carry, starts to matter (Sec. 5.2, Fig. 10:
-//!   DAA1 "works quite well for the region bounded by τ/T0 ≥ 2.1").
+//! - τ/T0 < 2.1 with the paper's T0 = 1/(4 f0), f0 the in-air fundamental frequency (Sec. 3.3):
+//!   the region where the paper finds cavitation, which the plate model does not carry, starts
+//!   to matter (Sec. 5.2.2, Fig. 10: DAA1 "works quite well for the region bounded by
+//!   τ/T0 ≥ 2.1").
 //!
-//! The similitude constants (Reid 1996) carry no stated range of validity in this project's
-//! sources, so they do not enter `valid`.
+//! `sweep.csv` says which bound a point fails (`invalid_reason`). The similitude constants
+//! (Reid 1996) carry no stated range of validity in this project's sources, so they do not enter
+//! `valid`.
 
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::ModalSystem;
 use crate::model::fluid::Fluid;
-use crate::model::plate::{Mode, Plate, SMALL_DEFLECTION_LIMIT};
+use crate::model::plate::{MIN_DECAY_OVER_T0, Plate, SMALL_DEFLECTION_LIMIT};
 use crate::model::similitude::{SimilitudeConstants, shock_factor};
-use crate::simulate::{RunControl, SimulationError, Solver};
+use crate::simulate::{MAX_MODE_STEPS, RunControl, SimulationError, Solver};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// τ/T0 below which the paper finds cavitation starting to matter (Sec. 5.2, Fig. 10).
-pub const MIN_DECAY_OVER_PERIOD: f64 = 2.1;
+/// Why a point is outside the model's validity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InvalidReason {
+    /// w_max/h > [`SMALL_DEFLECTION_LIMIT`] (Sec. 5.1).
+    LargeDeflection,
+    /// τ/T0 < [`MIN_DECAY_OVER_T0`] (Sec. 5.2.2, Fig. 10).
+    Cavitation,
+    /// Both bounds fail.
+    Both,
+}
+
+impl InvalidReason {
+    /// The reason from the two validity bounds (None: valid).
+    pub fn of(w_max_over_h: f64, tau_over_t0: f64) -> Option<InvalidReason> {
+        match (
+            w_max_over_h > SMALL_DEFLECTION_LIMIT,
+            tau_over_t0 < MIN_DECAY_OVER_T0,
+        ) {
+            (false, false) => None,
+            (true, false) => Some(InvalidReason::LargeDeflection),
+            (false, true) => Some(InvalidReason::Cavitation),
+            (true, true) => Some(InvalidReason::Both),
+        }
+    }
+
+    /// The `invalid_reason` column of `sweep.csv`.
+    pub fn label(self) -> &'static str {
+        match self {
+            InvalidReason::LargeDeflection => "large_deflection",
+            InvalidReason::Cavitation => "cavitation",
+            InvalidReason::Both => "both",
+        }
+    }
+
+    pub fn large_deflection(self) -> bool {
+        self != InvalidReason::Cavitation
+    }
+
+    pub fn cavitation(self) -> bool {
+        self != InvalidReason::LargeDeflection
+    }
+}
 
 /// How the points of an axis are spaced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -90,19 +132,37 @@ pub struct SweepPoint {
     pub w_max_m: f64,
     pub t_max_s: f64,
     pub w_max_over_h: f64,
-    /// τ/T0 with T0 the in-air fundamental period.
-    pub decay_over_period: f64,
-    pub valid: bool,
+    /// τ/T0 with the paper's T0 = 1/(4 f0) ([`Plate::reference_period_t0_s`]).
+    pub tau_over_t0: f64,
+    /// Which validity bound the point fails, if any.
+    pub invalid_reason: Option<InvalidReason>,
 }
 
-/// A grid point whose run was refused or failed.
+impl SweepPoint {
+    /// Inside the model's validity (both bounds met).
+    pub fn valid(&self) -> bool {
+        self.invalid_reason.is_none()
+    }
+}
+
+/// A sweep refused before it starts, or a grid point whose run was refused or failed.
 #[derive(Debug, thiserror::Error)]
-#[error("sweep point charge_mass = {charge_mass_kg} kg, standoff = {standoff_m} m")]
-pub struct SweepError {
-    pub charge_mass_kg: f64,
-    pub standoff_m: f64,
-    #[source]
-    pub source: SimulationError,
+pub enum SweepError {
+    #[error("sweep point charge_mass = {charge_mass_kg} kg, standoff = {standoff_m} m")]
+    Point {
+        charge_mass_kg: f64,
+        standoff_m: f64,
+        #[source]
+        source: SimulationError,
+    },
+    #[error(
+        "this sweep needs {total:.3e} mode-steps ({points} points × {per_point:.3e} each), more than the limit of {MAX_MODE_STEPS:e} (about two minutes): lower sweep.charge_mass.points or sweep.standoff.points, or lighten each point (raise solver.time_step or solver.output_every with scheme = \"exact\", shorten solver.duration, lower structure.modes)"
+    )]
+    TooMuchWork {
+        points: usize,
+        per_point: f64,
+        total: f64,
+    },
 }
 
 /// Run one grid point.
@@ -111,14 +171,34 @@ pub fn point(
     charge_mass_kg: f64,
     standoff_m: f64,
 ) -> Result<SweepPoint, SimulationError> {
+    point_with(inputs, None, charge_mass_kg, standoff_m)
+}
+
+/// [`point`] with the plate's exact added mass already computed (`exact`, for the `rayleigh`
+/// models; the same matrix [`ModalSystem::plate`] computes).
+fn point_with(
+    inputs: &SweepInputs,
+    exact: Option<&crate::model::rayleigh::ModalAddedMass>,
+    charge_mass_kg: f64,
+    standoff_m: f64,
+) -> Result<SweepPoint, SimulationError> {
     let wave = inputs.constants.wave(charge_mass_kg, standoff_m);
-    let system = ModalSystem::plate(
-        inputs.fluid,
-        wave,
-        inputs.plate,
-        inputs.modes_per_direction,
-        inputs.added_mass,
-    );
+    let system = match exact {
+        Some(exact) => ModalSystem::plate_with_exact_added_mass(
+            inputs.fluid,
+            wave,
+            inputs.plate,
+            inputs.added_mass,
+            exact,
+        ),
+        None => ModalSystem::plate(
+            inputs.fluid,
+            wave,
+            inputs.plate,
+            inputs.modes_per_direction,
+            inputs.added_mass,
+        ),
+    };
     let system = if inputs.baffle {
         system.baffled()
     } else {
@@ -131,10 +211,9 @@ pub fn point(
         RunControl::default(),
         |_, _| Ok(()),
     )?;
-    let decay_time_s = -1.0 / wave.exponent_per_s();
-    let period_s = 1.0 / inputs.plate.frequency_in_air_hz(Mode { m: 1, n: 1 });
+    let decay_time_s = wave.decay_time_s();
     let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();
-    let decay_over_period = decay_time_s / period_s;
+    let tau_over_t0 = decay_time_s / inputs.plate.reference_period_t0_s();
     Ok(SweepPoint {
         charge_mass_kg,
         standoff_m,
@@ -147,8 +226,8 @@ pub fn point(
         w_max_m: summary.peak_abs_deflection_m,
         t_max_s: summary.peak_time_s,
         w_max_over_h,
-        decay_over_period,
-        valid: w_max_over_h <= SMALL_DEFLECTION_LIMIT && decay_over_period >= MIN_DECAY_OVER_PERIOD,
+        tau_over_t0,
+        invalid_reason: InvalidReason::of(w_max_over_h, tau_over_t0),
     })
 }
 
@@ -166,47 +245,68 @@ pub fn run(
         .iter()
         .flat_map(|&c| standoffs.iter().map(move |&r| (c, r)))
         .collect();
-    let threads = threads.clamp(1, grid_points.len().max(1));
-    let done = AtomicUsize::new(0);
-    let mut results: Vec<Option<Result<SweepPoint, SweepError>>> =
-        (0..grid_points.len()).map(|_| None).collect();
-    std::thread::scope(|scope| {
-        let workers: Vec<_> = (0..threads)
-            .map(|t| {
-                let (grid_points, done) = (&grid_points, &done);
-                scope.spawn(move || {
-                    // Interleaved, so each thread gets a share of the cheap and the costly
-                    // corners of the map.
-                    (t..grid_points.len())
-                        .step_by(threads)
-                        .map(|i| {
-                            let (c, r) = grid_points[i];
-                            let result = point(inputs, c, r).map_err(|source| SweepError {
-                                charge_mass_kg: c,
-                                standoff_m: r,
-                                source,
-                            });
-                            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                            (i, result)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        for w in workers {
-            for (i, r) in w.join().expect("a sweep worker panicked") {
-                results[i] = Some(r);
-            }
-        }
+    let per_point = point_work_mode_steps(inputs)?;
+    let total = per_point * grid_points.len() as f64;
+    if total > MAX_MODE_STEPS {
+        return Err(SweepError::TooMuchWork {
+            points: grid_points.len(),
+            per_point,
+            total,
+        });
+    }
+    // The exact added mass depends on the plate alone: computed once, not at every point.
+    let exact = matches!(
+        inputs.added_mass,
+        AddedMassModel::Rayleigh | AddedMassModel::RayleighCoupled
+    )
+    .then(|| {
+        crate::model::rayleigh::modal_added_mass(
+            &inputs.fluid,
+            &inputs.plate.basis(),
+            &crate::model::basis::odd_modes(inputs.modes_per_direction),
+        )
     });
-    results
-        .into_iter()
-        .map(|r| r.expect("every grid point is run"))
-        .collect()
+    let done = AtomicUsize::new(0);
+    crate::parallel::map(grid_points.len(), threads, &|i| {
+        let (c, r) = grid_points[i];
+        let result = point_with(inputs, exact.as_ref(), c, r).map_err(|source| SweepError::Point {
+            charge_mass_kg: c,
+            standoff_m: r,
+            source,
+        });
+        progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+        result
+    })
+    .into_iter()
+    .collect()
+}
+
+/// The work of one point in mode-steps, as its run will take it: every step × mode, or with the
+/// exact scheme stepping from output to output, the coarse steps and one re-stepped interval
+/// (× the coupled system's dense factor). The grid's points differ only in the load, so this is
+/// the same at every point.
+fn point_work_mode_steps(inputs: &SweepInputs) -> Result<f64, SweepError> {
+    let wave = inputs.constants.wave(1.0, 10.0);
+    let system = ModalSystem::plate(
+        inputs.fluid,
+        wave,
+        inputs.plate,
+        inputs.modes_per_direction,
+        inputs.added_mass,
+    );
+    let solver = &inputs.solver;
+    let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s) as f64;
+    let steps_taken = if crate::simulate::at_output_interval(solver) {
+        let every = solver.output_every as f64;
+        (steps / every).ceil() + every
+    } else {
+        steps
+    };
+    Ok(steps_taken * crate::simulate::work_per_step(&system))
 }
 
 /// Header of `sweep.csv`.
-pub const CSV_HEADER: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,valid";
+pub const CSV_HEADER: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,tau_over_t0,valid,invalid_reason";
 
 /// `sweep.csv`: the header and one row per point (ten significant digits).
 pub fn to_csv(points: &[SweepPoint]) -> String {
@@ -225,11 +325,13 @@ pub fn to_csv(points: &[SweepPoint]) -> String {
             p.w_max_m,
             p.t_max_s,
             p.w_max_over_h,
+            p.tau_over_t0,
         ] {
             out.push_str(&sig10(x));
             out.push(',');
         }
-        out.push_str(if p.valid { "true" } else { "false" });
+        out.push_str(if p.valid() { "true," } else { "false," });
+        out.push_str(p.invalid_reason.map_or("", InvalidReason::label));
         out.push('\n');
     }
     out
@@ -260,5 +362,19 @@ mod tests {
         assert_eq!(lin.values(), vec![5.0, 77.5, 150.0]);
         let one = SweepAxis { points: 1, ..lin };
         assert_eq!(one.values(), vec![5.0]);
+    }
+
+    #[test]
+    fn invalid_reason_names_the_failed_bound() {
+        assert_eq!(InvalidReason::of(0.5, 2.1), None);
+        assert_eq!(
+            InvalidReason::of(0.51, 2.1),
+            Some(InvalidReason::LargeDeflection)
+        );
+        assert_eq!(
+            InvalidReason::of(0.5, 2.09),
+            Some(InvalidReason::Cavitation)
+        );
+        assert_eq!(InvalidReason::of(3.0, 0.1), Some(InvalidReason::Both));
     }
 }

@@ -18,8 +18,11 @@ pub fn read_text(path: &Path, max_bytes: u64) -> Result<String, InputError> {
         file: path.to_path_buf(),
         reason,
     };
-    // `metadata` follows symlinks: a link to a regular file is fine.
-    let meta = std::fs::metadata(path).map_err(|e| unreadable(e.to_string()))?;
+    // Open first, without blocking (a FIFO renamed over the path after a check would otherwise
+    // hang the open), then check the file that was opened: no race between check and read.
+    // `open` follows symlinks: a link to a regular file is fine.
+    let file = open_nonblocking(path).map_err(|e| unreadable(e.to_string()))?;
+    let meta = file.metadata().map_err(|e| unreadable(e.to_string()))?;
     if !meta.is_file() {
         let kind = if meta.is_dir() {
             "a folder"
@@ -34,7 +37,6 @@ pub fn read_text(path: &Path, max_bytes: u64) -> Result<String, InputError> {
             meta.len()
         )));
     }
-    let file = std::fs::File::open(path).map_err(|e| unreadable(e.to_string()))?;
     // The file may grow between the size check and the read: read one byte past the limit.
     let mut bytes = Vec::with_capacity(meta.len() as usize);
     file.take(max_bytes + 1)
@@ -51,6 +53,19 @@ pub fn read_text(path: &Path, max_bytes: u64) -> Result<String, InputError> {
             e.utf8_error().valid_up_to()
         ))
     })
+}
+
+/// Open `path` for reading without blocking on a FIFO (`O_NONBLOCK`, which a regular file
+/// ignores).
+fn open_nonblocking(path: &Path) -> std::io::Result<std::fs::File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(rustix::fs::OFlags::NONBLOCK.bits() as i32);
+    }
+    options.open(path)
 }
 
 #[cfg(test)]
@@ -74,5 +89,33 @@ mod tests {
             "{e}"
         );
         assert_eq!(read_text(&big, 4096).unwrap().len(), 2000);
+    }
+
+    /// Issue 23: a FIFO renamed over the path between the check of the path and its blocking
+    /// open hung the run. Now the file is opened first, without blocking, and the opened file
+    /// is checked: the open of a FIFO with no writer (which a blocking open waits on forever)
+    /// returns at once, and the FIFO is refused.
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_refused_without_blocking() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("s.toml");
+        rustix::fs::mkfifoat(
+            rustix::fs::CWD,
+            &fifo,
+            rustix::fs::Mode::from_raw_mode(0o600),
+        )
+        .unwrap();
+        let (tx, rx) = std::sync::mpsc::channel();
+        let opened = fifo.clone();
+        std::thread::spawn(move || {
+            let file = open_nonblocking(&opened).unwrap();
+            assert!(!file.metadata().unwrap().is_file());
+            let _ = tx.send(read_text(&fifo, 1024).map(|_| ()).unwrap_err().to_string());
+        });
+        let e = rx
+            .recv_timeout(std::time::Duration::from_secs(10))
+            .expect("the read of a FIFO returned");
+        assert!(e.contains("not a regular file"), "{e}");
     }
 }

@@ -77,6 +77,17 @@ pub(crate) fn exchange(a: &Path, b: &Path) -> std::io::Result<bool> {
     Ok(false)
 }
 
+/// At most `max_bytes` of `name` (cut at a character boundary), for the temporary and staging
+/// names built from it: a long name (250 bytes) plus our suffix must still fit the 255-byte limit
+/// of a file name.
+pub(crate) fn short_name(name: &str, max_bytes: usize) -> &str {
+    let mut end = name.len().min(max_bytes);
+    while !name.is_char_boundary(end) {
+        end -= 1;
+    }
+    &name[..end]
+}
+
 /// The folder that holds `path` ("." for a bare file name).
 pub(crate) fn parent_folder(path: &Path) -> PathBuf {
     match path.parent() {
@@ -88,8 +99,9 @@ pub(crate) fn parent_folder(path: &Path) -> PathBuf {
 /// Test hook: when `UNDEX_DAA_TEST_PAUSE_AT` names this point, say so on stderr and sleep
 /// `UNDEX_DAA_TEST_PAUSE_MS` (default 5000 ms), so a test can kill the process exactly there.
 pub(crate) fn test_pause(point: &str) {
+    use std::io::Write as _;
     if std::env::var("UNDEX_DAA_TEST_PAUSE_AT").as_deref() == Ok(point) {
-        eprintln!("paused at {point}");
+        let _ = writeln!(std::io::stderr(), "paused at {point}");
         let ms = std::env::var("UNDEX_DAA_TEST_PAUSE_MS")
             .ok()
             .and_then(|v| v.parse::<u64>().ok())

@@ -17,7 +17,7 @@
 //!   0.2-0.6 ms of a 2-3 ms `simulate` here, and an exchange does not;
 //! - temporary files left by a killed run (SIGKILL cannot be caught) are removed by the next run
 //!   into the same folder: only files with our name pattern, whose process is gone, and whose
-//!   content starts with the command's header (or is empty).
+//!   first line is the command's header (the proof that a run of ours wrote it).
 
 use super::{OutputError, parent_folder, process_alive};
 use std::io::{BufRead, BufReader, Read, Write};
@@ -169,6 +169,7 @@ impl OutputFile {
         let mut temp = builder
             .tempfile_in(&folder)
             .map_err(|e| OutputError::write(&folder, e))?;
+        super::interrupt::register_temporary(temp.path());
         if let Some(perms) = mode {
             // Exactly the replaced file's permissions (the umask applied at creation).
             std::fs::set_permissions(temp.path(), perms)
@@ -201,6 +202,8 @@ impl OutputFile {
             .flush()
             .map_err(|e| OutputError::write(&self.target, e))?;
         super::test_pause("output_complete");
+        let _swap = super::interrupt::Critical::enter();
+        super::interrupt::unregister_temporary(self.temp.path());
         let target = self.target.clone();
         let Found::Output {
             header,
@@ -281,7 +284,13 @@ impl Write for OutputFile {
 }
 
 fn temp_prefix(name: &str, pid: u32) -> String {
-    format!(".{name}.undex-daa-{pid}-")
+    format!("{}{pid}-", temp_stem(name))
+}
+
+/// The start of every temporary name for the output `name` (at most 100 bytes of it: see
+/// [`super::short_name`]).
+fn temp_stem(name: &str) -> String {
+    format!(".{}.undex-daa-", super::short_name(name, 100))
 }
 
 /// Remove temporary files of killed runs for `name` in `folder` (see the module doc).
@@ -289,7 +298,7 @@ fn remove_stale_temps(folder: &Path, name: &str, header: &str) {
     let Ok(entries) = std::fs::read_dir(folder) else {
         return;
     };
-    let stem = format!(".{name}.undex-daa-");
+    let stem = temp_stem(name);
     for entry in entries.flatten() {
         let file_name = entry.file_name().to_string_lossy().to_string();
         let Some(rest) = file_name.strip_prefix(&stem) else {
@@ -306,10 +315,9 @@ fn remove_stale_temps(folder: &Path, name: &str, header: &str) {
         }
         let path = entry.path();
         let is_file = std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
-        let ours = match first_line(&path) {
-            Some(line) => line.is_empty() || line == header,
-            None => false,
-        };
+        // Proof of being ours: the header, which a run writes as soon as it creates the file.
+        // A file without it (even an empty one, as a kill in that instant would leave) is left.
+        let ours = first_line(&path).is_some_and(|line| line == header);
         if is_file && ours {
             let _ = std::fs::remove_file(&path);
         }
@@ -442,5 +450,45 @@ mod tests {
         drop(f);
         assert!(!dead.exists(), "our stale temporary file is removed");
         assert!(foreign.exists(), "a file that is not ours stays");
+        // Issue 23: a file that merely fits the pattern, with a blank first line, once went.
+        let blank = dir
+            .path()
+            .join(format!("{}x.tmp", temp_prefix("out.csv", 4_194_304)));
+        std::fs::write(&blank, "\nmy data").unwrap();
+        let empty = dir
+            .path()
+            .join(format!("{}y.tmp", temp_prefix("out.csv", 4_194_304)));
+        std::fs::write(&empty, "").unwrap();
+        drop(
+            OutputFile::create(&dir.path().join("out.csv"), Ownership::FirstLine(HEADER)).unwrap(),
+        );
+        assert_eq!(std::fs::read_to_string(&blank).unwrap(), "\nmy data");
+        assert!(
+            empty.exists(),
+            "an empty file carries no proof of being ours"
+        );
+    }
+
+    /// Issue 23: a 250-byte output name once failed, as the temporary name was longer than the
+    /// 255-byte limit; and a stale temporary file of such a name is still found.
+    #[test]
+    fn a_long_output_name_is_written() {
+        let dir = tempfile::tempdir().unwrap();
+        let name = format!("{}.csv", "é".repeat(123));
+        assert_eq!(name.len(), 250);
+        let target = dir.path().join(&name);
+        let dead = dir
+            .path()
+            .join(format!("{}abc.tmp", temp_prefix(&name, 4_194_304)));
+        std::fs::write(&dead, format!("{HEADER}\n1,2")).unwrap();
+        let mut f = OutputFile::create(&target, Ownership::FirstLine(HEADER)).unwrap();
+        writeln!(f, "1,2").unwrap();
+        f.commit().unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&target).unwrap(),
+            format!("{HEADER}\n1,2\n")
+        );
+        assert!(!dead.exists());
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
     }
 }

@@ -1,34 +1,41 @@
-//! Output folders that the tool owns only in part: `validate --out DIR` and `bench --out DIR`.
+//! Output folders that the tool owns only in part: `validate --out DIR`, `bench --out DIR` and
+//! `sweep --out DIR`.
 //!
-//! A folder is **ours** when it holds a marker file, `.undex-daa-report` (written by `validate`)
-//! or `.undex-daa-bench` (written by `bench`), each a manifest of the paths that command wrote
-//! there. The rules:
+//! A folder is **ours** when it holds a marker file, `.undex-daa-report` (written by `validate`),
+//! `.undex-daa-bench` (by `bench`) or `.undex-daa-sweep` (by `sweep`), each a manifest of the
+//! paths that command wrote there. The rules:
 //!
 //! - a folder that does not exist, or is empty, may be written;
 //! - a non-empty folder without a marker is refused (it is somebody's folder);
 //! - in a marked folder, a command replaces or removes only the paths its own manifest lists;
 //!   everything else (e.g. `TIMING.md` of `bench` for `validate`, a user's notes or sub-folders)
 //!   is kept, with its content, permissions and inode; a new output that would need the name of
-//!   such an entry is refused;
+//!   such an entry is refused; an entry at one of our own names (a symlink put at `sweep.csv`) is
+//!   replaced as the entry, never followed;
 //! - `--out` may be a symlink to a folder: the folder it points to is written, the link stays.
 //!
-//! `validate` replaces its report as a whole, so that a kill at any moment leaves either the
-//! complete old report or the complete new one:
+//! Every command replaces its files as a whole ([`write_folder`]), so that a kill at any moment
+//! leaves either the complete old set or the complete new one:
 //!
 //! ```text
-//! 1. stage   .DIR.undex-daa-staging-PID/  ← manifest first, then every new file
+//! 1. stage   .DIR.undex-daa-staging-PID/  ← marker (manifest) first, then every new file
 //! 2. carry   each entry of DIR that is not ours: files (and links, FIFOs, …) hard-linked —
 //!            the same inode, nothing copied —, sub-folders moved in by rename
 //! 3. swap    renameat2(staging, DIR, RENAME_EXCHANGE): one atomic step (Linux)
-//! 4. retire  the old folder, now at the staging path: remove only the paths of its manifest
-//!            and the second links of the user's files, then the empty folder
+//! 4. give    the old folder, now at the staging path: an entry the user saved into DIR during
+//!    back   1–3 (absent from the new folder, or replaced there since it was carried) is moved
+//!            into the new folder
+//! 5. retire  remove only the paths of the old manifest and the second links of the user's
+//!            files; the marker and the folder only if nothing else is left in it
 //! ```
-//! A run killed between 2 and 3 leaves the user's moved sub-folders inside its staging folder;
-//! the next `validate` into the same DIR (and only a staging folder whose process is gone and
-//! which holds our marker) moves them back before anything else, and removes only manifest paths.
-//! Nothing is ever removed recursively. Where the exchange is not supported (non-Linux, or a
-//! file system without it), the swap is two renames, and a kill between them leaves DIR absent
-//! with both complete reports beside it; the message says so.
+//! A run killed anywhere leaves a staging folder that holds our marker (or, in the instant
+//! between its creation and the marker's, an empty one); the next run into the same DIR (and only
+//! for a staging folder whose process is gone and which holds one of our markers) gives the
+//! user's entries back to DIR before anything else, and removes only manifest paths. A folder
+//! named like a staging folder without our marker is never touched, even when empty. Nothing is
+//! ever removed recursively. Where the exchange is not supported (non-Linux, or a file system
+//! without it), the swap is two renames, and a kill between them leaves DIR absent with both
+//! complete sets beside it; the message says so.
 
 use super::{OutputError, parent_folder, process_alive, test_pause};
 use std::collections::BTreeSet;
@@ -252,28 +259,46 @@ fn same_inode(_: &Path, _: &Path) -> bool {
     false
 }
 
+/// The staging folder of a run for the folder `name` (at most 100 bytes of the name are kept,
+/// so that a long name still leaves room for the suffix within the 255-byte limit of a name).
 fn staging_name(name: &str, pid: u32) -> String {
-    format!(".{name}.undex-daa-staging-{pid}")
+    format!("{}{pid}", staging_stem(name))
 }
 
-/// Remove from `folder` exactly the paths of its own manifest and its marker, plus every entry
-/// that is a second link of the entry at the same path under `keep_links_in`; then the folder if
-/// it is empty. Returns what could not be removed (never removed by force).
+fn staging_stem(name: &str) -> String {
+    format!(".{}.undex-daa-staging-", super::short_name(name, 100))
+}
+
+/// The marker of ours that `folder` holds, if any.
+fn marker_in(folder: &Path) -> Option<&'static str> {
+    MARKERS
+        .into_iter()
+        .find(|m| std::fs::symlink_metadata(folder.join(m)).is_ok_and(|meta| meta.is_file()))
+}
+
+/// Remove from `folder` exactly the paths of its own manifest, plus every entry that is a second
+/// link of the entry at the same path under `keep_links_in`; then, if nothing else is left, its
+/// marker and the folder. Whatever is left keeps the marker beside it, so that a later run
+/// still recognises the folder as ours ([`recover_stale`]). Returns what was left (never
+/// removed by force).
 fn retire(folder: &Path, marker: &str, keep_links_in: &Path) -> Vec<String> {
     let mut left = Vec::new();
     let manifest = match Manifest::read(folder, marker) {
         Ok(m) => m,
         Err(e) => return vec![e.to_string()],
     };
-    if let Ok(foreign) = foreign_entries(folder, &manifest, marker) {
-        for (rel, is_dir) in foreign {
-            let here = folder.join(&rel);
-            if !is_dir && same_inode(&here, &keep_links_in.join(&rel)) {
-                let _ = std::fs::remove_file(&here);
-            } else {
-                left.push(here.display().to_string());
+    match foreign_entries(folder, &manifest, marker) {
+        Ok(foreign) => {
+            for (rel, is_dir) in foreign {
+                let here = folder.join(&rel);
+                if !is_dir && same_inode(&here, &keep_links_in.join(&rel)) {
+                    let _ = std::fs::remove_file(&here);
+                } else {
+                    left.push(here.display().to_string());
+                }
             }
         }
+        Err(e) => left.push(e.to_string()),
     }
     for entry in manifest.deepest_first() {
         let p = folder.join(entry.trim_end_matches('/'));
@@ -283,21 +308,92 @@ fn retire(folder: &Path, marker: &str, keep_links_in: &Path) -> Vec<String> {
             std::fs::remove_file(&p)
         };
     }
-    let _ = std::fs::remove_file(folder.join(marker));
-    if std::fs::remove_dir(folder).is_err() && folder.exists() && left.is_empty() {
-        left.push(folder.display().to_string());
+    if left.is_empty() {
+        let _ = std::fs::remove_file(folder.join(marker));
+        if std::fs::remove_dir(folder).is_err() && folder.exists() {
+            left.push(folder.display().to_string());
+        }
     }
     left
 }
 
-/// Staging folders of killed `validate` runs for `target`: move the user's entries back into
-/// `target`, then remove our paths. Returns warnings for what had to stay.
+/// Give the entries of `folder` (one of ours: an old folder swapped out, or a stale staging
+/// folder) that are not in its manifest back to `target`: an entry the target lacks is moved
+/// there; one the target holds as the very link this run carried (`carried`: the identity it
+/// had when carried) but which the user replaced in `folder` meanwhile (an editor's save during
+/// the swap) is moved over it. Returns what could not be given back, with why.
+fn give_back(
+    folder: &Path,
+    marker: &str,
+    target: &Path,
+    carried: &[(PathBuf, Option<(u64, u64)>)],
+) -> Vec<String> {
+    let mut warnings = Vec::new();
+    let Ok(manifest) = Manifest::read(folder, marker) else {
+        return warnings;
+    };
+    let Ok(foreign) = foreign_entries(folder, &manifest, marker) else {
+        return warnings;
+    };
+    for (rel, is_dir) in foreign {
+        let here = folder.join(&rel);
+        let home = target.join(&rel);
+        let replaced_meanwhile = !is_dir
+            && !same_inode(&here, &home)
+            && carried
+                .iter()
+                .any(|(r, id)| r == &rel && id.is_some() && *id == inode_of(&home));
+        if home.symlink_metadata().is_ok() && !replaced_meanwhile {
+            // A second link of the same file (removed by `retire`), or two different entries:
+            // `retire` leaves this one and says where it is.
+            continue;
+        }
+        if let Some(p) = home.parent()
+            && (p.is_dir() || std::fs::create_dir_all(p).is_ok())
+        {
+            match std::fs::rename(&here, &home) {
+                Ok(()) => warnings.push(format!(
+                    "{}: given back from {} (it was saved there while a run swapped the folder, or a run was killed)",
+                    home.display(),
+                    folder.display()
+                )),
+                Err(e) => warnings.push(format!(
+                    "{}: could not be given back to {}: {e}",
+                    here.display(),
+                    home.display()
+                )),
+            }
+        }
+    }
+    warnings
+}
+
+/// (device, inode) of the entry at `path` (not followed), where there is one (Unix).
+fn inode_of(path: &Path) -> Option<(u64, u64)> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        std::fs::symlink_metadata(path)
+            .ok()
+            .map(|m| (m.dev(), m.ino()))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = path;
+        None
+    }
+}
+
+/// Staging folders of killed runs (of any of our commands) for `target`: give the user's
+/// entries back to `target`, then remove our paths. A folder named like a staging folder but
+/// holding none of our markers is not ours and is left alone, even when empty. Returns warnings
+/// for what had to stay.
 fn recover_stale(parent: &Path, name: &str, target: &Path) -> Vec<String> {
     let mut warnings = Vec::new();
     let Ok(entries) = std::fs::read_dir(parent) else {
         return warnings;
     };
-    let stem = format!(".{name}.undex-daa-staging-");
+    let stem = staging_stem(name);
     for entry in entries.flatten() {
         let file_name = entry.file_name().to_string_lossy().to_string();
         let Some(pid) = file_name
@@ -311,46 +407,14 @@ fn recover_stale(parent: &Path, name: &str, target: &Path) -> Vec<String> {
         if !is_dir || process_alive(pid) {
             continue;
         }
-        if !folder.join(REPORT_MARKER).is_file() {
-            // Not recognisably ours: only an empty folder is removed.
-            if std::fs::remove_dir(&folder).is_err() {
-                warnings.push(format!(
-                    "{}: left alone (named like a staging folder of ours but it has no {REPORT_MARKER})",
-                    folder.display()
-                ));
-            }
-            continue;
-        }
-        let Ok(manifest) = Manifest::read(&folder, REPORT_MARKER) else {
+        let Some(marker) = marker_in(&folder) else {
             continue;
         };
-        let Ok(foreign) = foreign_entries(&folder, &manifest, REPORT_MARKER) else {
-            continue;
-        };
-        for (rel, is_dir) in foreign {
-            let here = folder.join(&rel);
-            let home = target.join(&rel);
-            if home.symlink_metadata().is_ok() {
-                if !is_dir && same_inode(&here, &home) {
-                    let _ = std::fs::remove_file(&here);
-                }
-                // Otherwise both exist and differ: `retire` leaves it and reports it.
-            } else if let Some(p) = home.parent()
-                && (p.is_dir() || std::fs::create_dir_all(p).is_ok())
-            {
-                match std::fs::rename(&here, &home) {
-                    Ok(()) => warnings.push(format!(
-                        "restored {} from the staging folder of an interrupted run",
-                        home.display()
-                    )),
-                    Err(e) => warnings.push(format!("{}: could not restore: {e}", here.display())),
-                }
-            }
-        }
+        warnings.extend(give_back(&folder, marker, target, &[]));
         warnings.extend(
-            retire(&folder, REPORT_MARKER, target)
-                .into_iter()
-                .map(|p| format!("{p}: left in place (not ours to remove)")),
+            retire(&folder, marker, target).into_iter().map(|p| {
+                format!("{p}: left in place (not ours to remove; the next run tries again)")
+            }),
         );
     }
     warnings
@@ -365,7 +429,21 @@ pub struct Written {
 
 /// Replace the report in `dir` by `files` (relative paths) as one atomic step (module doc).
 pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written, OutputError> {
-    let (target, state) = inspect(dir, REPORT_MARKER)?;
+    write_folder(dir, REPORT_MARKER, "validate", files)
+}
+
+/// Replace `command`'s own files in `dir` (marked by `marker`) by `files` (relative paths), all
+/// together in one atomic step (module doc): `validate`, `bench` and `sweep` all write this
+/// way, so a symlink of the user's at one of our names is replaced as the link, never followed,
+/// a kill leaves the old set or the new one whole, and a killed run's staging folder is
+/// cleaned (its user entries given back) by the next run into the same folder.
+pub fn write_folder(
+    dir: &Path,
+    marker: &'static str,
+    command: &str,
+    files: &[(PathBuf, Vec<u8>)],
+) -> Result<Written, OutputError> {
+    let (target, state) = inspect(dir, marker)?;
     let parent = parent_folder(&target);
     let name = target
         .file_name()
@@ -377,7 +455,7 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
     let new = Manifest::of_files(files);
     let (exists, foreign) = match &state {
         FolderState::Absent => (false, Vec::new()),
-        FolderState::Ours(old) => (true, foreign_entries(&target, old, REPORT_MARKER)?),
+        FolderState::Ours(old) => (true, foreign_entries(&target, old, marker)?),
     };
     // A new output must not take the name of an entry that is not ours.
     for (rel, _) in &foreign {
@@ -388,7 +466,9 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
         if clash {
             return Err(OutputError::refused(
                 &target.join(rel),
-                "is not a file undex-daa wrote (it is not in the folder's manifest) and the new report needs this name: move it away, then run again",
+                format!(
+                    "is not a file undex-daa wrote (it is not in the folder's manifest {marker}) and the new output needs this name: move it away, then run again"
+                ),
             ));
         }
     }
@@ -396,9 +476,9 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
     std::fs::create_dir(&staging).map_err(|e| OutputError::write(&staging, e))?;
     let result = (|| {
         // The marker first: from here on the staging folder is recognisably ours.
-        let marker = staging.join(REPORT_MARKER);
-        std::fs::write(&marker, new.render("validate"))
-            .map_err(|e| OutputError::write(&marker, e))?;
+        let marker_path = staging.join(marker);
+        std::fs::write(&marker_path, new.render(command))
+            .map_err(|e| OutputError::write(&marker_path, e))?;
         for (rel, bytes) in files {
             let path = staging.join(rel);
             if let Some(p) = path.parent() {
@@ -419,12 +499,14 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
         Ok(())
     })();
     if let Err(e) = result {
-        retire(&staging, REPORT_MARKER, &target);
+        retire(&staging, marker, &target);
         return Err(e);
     }
     // Carry the user's entries: files by a second link, folders (or what cannot be linked)
-    // by rename, just before the swap.
+    // by rename, just before the swap. From here to the end the interrupt watchdog waits.
+    let _swap = super::interrupt::Critical::enter();
     let mut moves = Vec::new();
+    let mut carried = Vec::new();
     for (rel, is_dir) in &foreign {
         let (from, to) = (target.join(rel), staging.join(rel));
         if let Some(p) = to.parent() {
@@ -432,18 +514,20 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
         }
         if *is_dir || std::fs::hard_link(&from, &to).is_err() {
             moves.push((from, to));
+        } else {
+            carried.push((rel.clone(), inode_of(&to)));
         }
     }
     test_pause("staged");
     for (from, to) in &moves {
         if let Err(e) = std::fs::rename(from, to) {
-            // Put back what was moved so far, then give up with the old report in place.
+            // Put back what was moved so far, then give up with the old folder in place.
             for (f, t) in &moves {
                 if t.symlink_metadata().is_ok() && f.symlink_metadata().is_err() {
                     let _ = std::fs::rename(t, f);
                 }
             }
-            retire(&staging, REPORT_MARKER, &target);
+            retire(&staging, marker, &target);
             return Err(OutputError::write(from, e));
         }
     }
@@ -457,7 +541,7 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
     }
     let swapped = super::exchange(&staging, &target).map_err(|e| OutputError::write(&target, e))?;
     if !swapped {
-        // Two renames: the report folder is absent between them.
+        // Two renames: the folder is absent between them.
         let retired = parent.join(format!(
             "{}-retired",
             staging_name(&name, std::process::id())
@@ -465,73 +549,24 @@ pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written,
         std::fs::rename(&target, &retired).map_err(|e| OutputError::write(&target, e))?;
         std::fs::rename(&staging, &target).map_err(|e| OutputError::write(&target, e))?;
         std::fs::rename(&retired, &staging).map_err(|e| OutputError::write(&retired, e))?;
-        warnings.push(
-            "this file system has no atomic exchange: the report was swapped by two renames".into(),
-        );
+        warnings.push(format!(
+            "this file system has no atomic exchange: {} was swapped by two renames",
+            target.display()
+        ));
     }
     test_pause("swapped");
-    // The old folder is now at the staging path.
+    // The old folder is now at the staging path: what the user saved into it during the swap
+    // goes to the new folder; then our paths go.
+    warnings.extend(give_back(&staging, marker, &target, &carried));
     warnings.extend(
-        retire(&staging, REPORT_MARKER, &target)
+        retire(&staging, marker, &target)
             .into_iter()
-            .map(|p| format!("{p}: left in place (not ours to remove)")),
+            .map(|p| format!("{p}: left in place (not ours to remove; the next run into this folder tries again to give it back)")),
     );
     Ok(Written {
         folder: target,
         warnings,
     })
-}
-
-/// Write `files` (relative paths) into `dir` one by one, each atomically, replacing only files
-/// listed in `dir/marker` (used by `bench`, whose files need no joint atomicity).
-pub fn write_files(
-    dir: &Path,
-    marker: &str,
-    command: &str,
-    files: &[(PathBuf, Vec<u8>)],
-) -> Result<Written, OutputError> {
-    let (target, state) = inspect(dir, marker)?;
-    let old = match state {
-        FolderState::Absent => {
-            std::fs::create_dir_all(&target).map_err(|e| OutputError::write(&target, e))?;
-            Manifest::default()
-        }
-        FolderState::Ours(m) => m,
-    };
-    for (rel, _) in files {
-        let path = target.join(rel);
-        if path.symlink_metadata().is_ok() && !old.names(rel) {
-            return Err(OutputError::refused(
-                &path,
-                format!(
-                    "exists and is not listed in {marker} (undex-daa did not write it): refusing to replace it"
-                ),
-            ));
-        }
-    }
-    let mut manifest = old.clone();
-    manifest.entries.extend(Manifest::of_files(files).entries);
-    // The manifest first, so a file of ours is never present without being listed.
-    write_one(&target.join(marker), manifest.render(command).as_bytes())?;
-    for (rel, bytes) in files {
-        let path = target.join(rel);
-        if let Some(p) = path.parent() {
-            std::fs::create_dir_all(p).map_err(|e| OutputError::write(p, e))?;
-        }
-        write_one(&path, bytes)?;
-    }
-    Ok(Written {
-        folder: target,
-        warnings: Vec::new(),
-    })
-}
-
-fn write_one(path: &Path, bytes: &[u8]) -> Result<(), OutputError> {
-    use std::io::Write;
-    let mut f = super::output_file::OutputFile::create(path, super::output_file::Ownership::Known)?;
-    f.write_all(bytes)
-        .map_err(|e| OutputError::write(path, e))?;
-    f.commit().map(|_| ())
 }
 
 #[cfg(test)]
@@ -603,7 +638,7 @@ mod tests {
         let root = tempfile::tempdir().unwrap();
         let dir = root.path().join("report");
         let timing = vec![(PathBuf::from("TIMING.md"), b"timings".to_vec())];
-        write_files(&dir, BENCH_MARKER, "bench", &timing).unwrap();
+        write_folder(&dir, BENCH_MARKER, "bench", &timing).unwrap();
         for tag in ["1", "2"] {
             let w = write_report(&dir, &files(tag)).unwrap();
             assert!(w.warnings.is_empty(), "{:?}", w.warnings);
@@ -615,7 +650,7 @@ mod tests {
         }
         // And bench, run again, replaces its own file only.
         let timing = vec![(PathBuf::from("TIMING.md"), b"new timings".to_vec())];
-        write_files(&dir, BENCH_MARKER, "bench", &timing).unwrap();
+        write_folder(&dir, BENCH_MARKER, "bench", &timing).unwrap();
         assert_eq!(read(&dir.join("TIMING.md")), "new timings");
         assert_eq!(read(&dir.join("VALIDATION.md")), "report 2");
     }
@@ -661,9 +696,91 @@ mod tests {
         let lookalike = root.path().join(staging_name("report", 4_194_305));
         std::fs::create_dir_all(&lookalike).unwrap();
         std::fs::write(lookalike.join("data.bin"), "x").unwrap();
+        // Issue 23: an empty folder that fits the pattern carries no proof of being ours.
+        let empty_lookalike = root.path().join(staging_name("report", 4_194_306));
+        std::fs::create_dir_all(&empty_lookalike).unwrap();
         let w = write_report(&dir, &files("2")).unwrap();
         assert_eq!(read(&dir.join("notes/n.txt")), "keep", "{:?}", w.warnings);
         assert!(!stale.exists(), "{} is still there", stale.display());
         assert_eq!(read(&lookalike.join("data.bin")), "x");
+        assert!(empty_lookalike.is_dir());
+    }
+
+    /// Issue 23: a file saved into the folder during the swap window (after the carry, before
+    /// the exchange) was left in the old folder, which lost its marker, and never restored. As
+    /// the swapped-out old folder looks then: the late file and an editor's save over a carried
+    /// file are given to the new folder, and nothing is left beside it.
+    #[test]
+    fn files_saved_during_the_swap_are_given_back() {
+        let root = tempfile::tempdir().unwrap();
+        let new_dir = root.path().join("report");
+        write_report(&new_dir, &files("2")).unwrap();
+        std::fs::write(new_dir.join("notes.md"), "carried").unwrap();
+        let carried = vec![(
+            PathBuf::from("notes.md"),
+            inode_of(&new_dir.join("notes.md")),
+        )];
+        let old = root.path().join(staging_name("report", std::process::id()));
+        std::fs::create_dir_all(old.join("figures")).unwrap();
+        std::fs::write(
+            old.join(REPORT_MARKER),
+            Manifest::of_files(&files("1")).render("validate"),
+        )
+        .unwrap();
+        for (rel, bytes) in files("1") {
+            std::fs::write(old.join(rel), bytes).unwrap();
+        }
+        std::fs::write(old.join("late.md"), "saved in the window").unwrap();
+        std::fs::write(old.join("notes.md"), "edited in the window").unwrap();
+        let mut warnings = give_back(&old, REPORT_MARKER, &new_dir, &carried);
+        warnings.extend(retire(&old, REPORT_MARKER, &new_dir));
+        assert_eq!(
+            read(&new_dir.join("late.md")),
+            "saved in the window",
+            "{warnings:?}"
+        );
+        assert_eq!(read(&new_dir.join("notes.md")), "edited in the window");
+        assert_eq!(read(&new_dir.join("VALIDATION.md")), "report 2");
+        assert!(!old.exists(), "{warnings:?}");
+        // Where a late file cannot be given back (the new folder has a different entry of that
+        // name that this run did not carry), the old folder keeps its marker, so the next run
+        // finds it again, and the warning names where it is.
+        let old = root.path().join(staging_name("report", 4_194_307));
+        std::fs::create_dir_all(&old).unwrap();
+        std::fs::write(old.join(REPORT_MARKER), manifest_header("validate")).unwrap();
+        std::fs::write(old.join("late.md"), "another late file").unwrap();
+        let left = retire(&old, REPORT_MARKER, &new_dir);
+        assert!(left.iter().any(|l| l.contains("late.md")), "{left:?}");
+        assert!(old.join(REPORT_MARKER).is_file());
+        let w = write_report(&new_dir, &files("3")).unwrap();
+        assert!(
+            w.warnings.iter().any(|l| l.contains("late.md")),
+            "{:?}",
+            w.warnings
+        );
+        assert_eq!(read(&old.join("late.md")), "another late file");
+    }
+
+    /// Issue 23: a symlink of the user's at one of our names is replaced as the link; the file it
+    /// points to is never written.
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_at_our_name_is_replaced_not_followed() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("bench");
+        let timing = |t: &str| vec![(PathBuf::from("TIMING.md"), t.as_bytes().to_vec())];
+        write_folder(&dir, BENCH_MARKER, "bench", &timing("1")).unwrap();
+        let precious = root.path().join("precious.md");
+        std::fs::write(&precious, "mine").unwrap();
+        std::fs::remove_file(dir.join("TIMING.md")).unwrap();
+        std::os::unix::fs::symlink(&precious, dir.join("TIMING.md")).unwrap();
+        write_folder(&dir, BENCH_MARKER, "bench", &timing("2")).unwrap();
+        assert_eq!(read(&precious), "mine");
+        assert!(
+            std::fs::symlink_metadata(dir.join("TIMING.md"))
+                .unwrap()
+                .is_file()
+        );
+        assert_eq!(read(&dir.join("TIMING.md")), "2");
     }
 }

@@ -78,31 +78,7 @@ pub fn run_all(store: &ReferenceStore) -> Result<Vec<CaseOutput>, HarnessError> 
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(registry.len());
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let mut results: Vec<Option<Result<CaseOutput, HarnessError>>> =
-        (0..registry.len()).map(|_| None).collect();
-    std::thread::scope(|scope| {
-        let workers: Vec<_> = (0..threads)
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut done = Vec::new();
-                    loop {
-                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                        let Some(case) = registry.get(i) else { break };
-                        done.push((i, (case.run)(store)));
-                    }
-                    done
-                })
-            })
-            .collect();
-        for w in workers {
-            for (i, r) in w.join().expect("a case panicked") {
-                results[i] = Some(r);
-            }
-        }
-    });
-    results
+    crate::parallel::map(registry.len(), threads, &|i| (registry[i].run)(store))
         .into_iter()
-        .map(|r| r.expect("every case ran"))
         .collect()
 }

@@ -16,6 +16,12 @@ use std::f64::consts::PI;
 /// w_max/h ≤ 0.5".
 pub const SMALL_DEFLECTION_LIMIT: f64 = 0.5;
 
+/// Smallest τ/T0 (T0 = [`Plate::reference_period_t0_s`]) at which the paper finds DAA1 without
+/// cavitation reliable for a plate, Sec. 5.2.2 and Fig. 10: it "works quite well for the region
+/// bounded by τ/T0 ≥ 2.1"; below it cavitation, which the plate model does not carry, starts
+/// to matter.
+pub const MIN_DECAY_OVER_T0: f64 = 2.1;
+
 /// A rectangular FSDT plate of size a × b (x, y), uniform density, layered section, with its
 /// edge support and the readings of the paper's ambiguous formulas it is evaluated under.
 #[derive(Debug, Clone, PartialEq)]
@@ -193,6 +199,13 @@ impl Plate {
             / (2.0 * PI)
     }
 
+    /// The paper's reference time T0 = 1/(4 f0) \[s\], f0 the in-air fundamental frequency
+    /// (Sec. 3.3: "T0 = 1/(4f0) = 86 µs"; the τ/T0 axis of Fig. 10 and the bound
+    /// [`MIN_DECAY_OVER_T0`] of Sec. 5.2.2 use it).
+    pub fn reference_period_t0_s(&self) -> f64 {
+        1.0 / (4.0 * self.frequency_in_air_hz(Mode { m: 1, n: 1 }))
+    }
+
     /// In-water natural frequency f = √(Kmn/(ms + Mf_mn))/2π \[Hz\] (the wetted frequency of (C2)).
     pub fn frequency_in_water_hz(&self, fluid: &Fluid, mode: Mode, model: AddedMassModel) -> f64 {
         let mass = self.areal_mass_kg_per_m2() + self.added_mass_kg_per_m2(fluid, mode, model);
@@ -214,16 +227,16 @@ pub struct ModeFrequencies {
 /// Frequencies of the M × M odd modes (Table 3 layout for M = 2).
 pub fn mode_frequencies(plate: &Plate, fluid: &Fluid, per_direction: u32) -> Vec<ModeFrequencies> {
     let modes = odd_modes(per_direction);
-    // The exact added mass of the whole set at once (one grid for all modes).
-    let exact = crate::model::rayleigh::modal_added_mass(fluid, &plate.basis(), &modes);
+    // The exact uncoupled added mass of the whole set at once (one grid for all modes; its
+    // diagonal only).
+    let exact = crate::model::rayleigh::diagonal_added_mass(fluid, &plate.basis(), &modes);
     let ms = plate.areal_mass_kg_per_m2();
     modes
         .into_iter()
         .enumerate()
         .map(|(k, mode)| ModeFrequencies {
             mode,
-            f_water_rayleigh_hz: plate.flexural_omega_sq(mode, ms + exact.diagonal(k)).sqrt()
-                / (2.0 * PI),
+            f_water_rayleigh_hz: plate.flexural_omega_sq(mode, ms + exact[k]).sqrt() / (2.0 * PI),
             f_air_hz: plate.frequency_in_air_hz(mode),
             f_water_greenspon_hz: plate.frequency_in_water_hz(
                 fluid,

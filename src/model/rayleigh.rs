@@ -173,6 +173,26 @@ pub fn separable_matrix_kg(
     y_shapes: &[Vec<f64>],
     modes: &[(usize, usize)],
 ) -> DMatrix<f64> {
+    let n = modes.len();
+    let entries: Vec<(usize, usize)> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).collect();
+    let values = separable_entries_kg(
+        fluid, length_x_m, length_y_m, x_shapes, y_shapes, modes, &entries,
+    );
+    DMatrix::from_column_slice(n, n, &values)
+}
+
+/// The entries (i, j) of [`separable_matrix_kg`] listed in `entries` only, each computed exactly
+/// as there: the correlations and kernel passes only of the factor pairs they need (the
+/// diagonal of 2500 modes needs 50 pairs of x factors, the whole matrix 1275).
+fn separable_entries_kg(
+    fluid: &Fluid,
+    length_x_m: f64,
+    length_y_m: f64,
+    x_shapes: &[Vec<f64>],
+    y_shapes: &[Vec<f64>],
+    modes: &[(usize, usize)],
+    entries: &[(usize, usize)],
+) -> Vec<f64> {
     let (nx, ny) = (x_shapes[0].len(), y_shapes[0].len());
     let (hx, hy) = (length_x_m / nx as f64, length_y_m / ny as f64);
     let kernel = kernel_quadrant(nx, ny, hx, hy);
@@ -180,11 +200,10 @@ pub fn separable_matrix_kg(
     let (cx, cy) = (Correlator::new(x_shapes), Correlator::new(y_shapes));
     let mut sx: HashMap<(usize, usize), Vec<f64>> = HashMap::new();
     let mut sy: HashMap<(usize, usize), Vec<f64>> = HashMap::new();
-    for &(a, b) in modes {
-        for &(c, d) in modes {
-            sx.entry(key(a, c)).or_insert_with(|| cx.folded(a, c));
-            sy.entry(key(b, d)).or_insert_with(|| cy.folded(b, d));
-        }
+    for &(i, j) in entries {
+        let ((a, b), (c, d)) = (modes[i], modes[j]);
+        sx.entry(key(a, c)).or_insert_with(|| cx.folded(a, c));
+        sy.entry(key(b, d)).or_insert_with(|| cy.folded(b, d));
     }
     // T_{a c}(e) = Σ_d S^x_{a c}(d) K(d, e), one pass over the kernel per pair of x factors.
     let mut t: HashMap<(usize, usize), Vec<f64>> = HashMap::new();
@@ -199,14 +218,16 @@ pub fn separable_matrix_kg(
         t.insert(*pair, row);
     }
     let scale = fluid.density_kg_per_m3 * hx * hy / (2.0 * PI);
-    let n = modes.len();
-    DMatrix::from_fn(n, n, |i, j| {
-        let (a, b) = modes[i];
-        let (c, d) = modes[j];
-        let row = &t[&key(a, c)];
-        let s = &sy[&key(b, d)];
-        scale * row.iter().zip(s).map(|(x, y)| x * y).sum::<f64>()
-    })
+    entries
+        .iter()
+        .map(|&(i, j)| {
+            let (a, b) = modes[i];
+            let (c, d) = modes[j];
+            let row = &t[&key(a, c)];
+            let s = &sy[&key(b, d)];
+            scale * row.iter().zip(s).map(|(x, y)| x * y).sum::<f64>()
+        })
+        .collect()
 }
 
 /// The 1D factor of mode number `m` of the support, sampled at `cells` cell centres.
@@ -226,6 +247,24 @@ fn matrix_on_grid(
     nx: usize,
     ny: usize,
 ) -> DMatrix<f64> {
+    let n = modes.len();
+    let entries: Vec<(usize, usize)> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).collect();
+    DMatrix::from_column_slice(
+        n,
+        n,
+        &entries_on_grid(fluid, basis, modes, nx, ny, &entries),
+    )
+}
+
+/// The entries (i, j) of [`matrix_on_grid`] listed in `entries`.
+fn entries_on_grid(
+    fluid: &Fluid,
+    basis: &Basis,
+    modes: &[Mode],
+    nx: usize,
+    ny: usize,
+    entries: &[(usize, usize)],
+) -> Vec<f64> {
     let mut ms: Vec<u32> = modes.iter().map(|m| m.m).collect();
     let mut ns: Vec<u32> = modes.iter().map(|m| m.n).collect();
     ms.sort_unstable();
@@ -243,14 +282,60 @@ fn matrix_on_grid(
             )
         })
         .collect();
-    separable_matrix_kg(
+    separable_entries_kg(
         fluid,
         basis.length_x_m,
         basis.length_y_m,
         &x_shapes,
         &y_shapes,
         &pairs,
+        entries,
     )
+}
+
+/// The diagonal 𝓜_kk \[kg/m²\] of [`modal_added_mass`] alone (the uncoupled `rayleigh` added
+/// mass), the same numbers to the bit (the same grids, entries and extrapolation), at the cost of
+/// the diagonal's factor pairs only: the 2500 modes of `modes = 50` need 50 pairs of x factors
+/// where the whole matrix needs 1275.
+pub fn diagonal_added_mass(fluid: &Fluid, basis: &Basis, modes: &[Mode]) -> Vec<f64> {
+    let (nx, ny) = cells_for(modes);
+    let diagonal: Vec<(usize, usize)> = (0..modes.len()).map(|k| (k, k)).collect();
+    let fine = entries_on_grid(fluid, basis, modes, nx, ny, &diagonal);
+    let half = entries_on_grid(fluid, basis, modes, nx / 2, ny / 2, &diagonal);
+    let norm = basis.length_x_m * basis.length_y_m * 0.25;
+    fine.iter()
+        .zip(&half)
+        .map(|(f, h)| (f * 4.0 - h) / 3.0 / norm)
+        .collect()
+}
+
+/// Multiply–adds of [`modal_added_mass`] (`whole` = true) or [`diagonal_added_mass`] for
+/// `modes`: the kernel passes, one per x factor pair over the finest grid's nx·ny cells, and
+/// the entries' dot products (× 1.3 for the coarser grids). For refusing a set-up that would
+/// run for minutes, with the estimate in the message.
+pub fn work_estimate(modes: &[Mode], whole: bool) -> f64 {
+    let (nx, ny) = cells_for(modes);
+    let count = |v: Vec<u32>| {
+        let mut v = v;
+        v.sort_unstable();
+        v.dedup();
+        v.len() as f64
+    };
+    let xs = count(modes.iter().map(|m| m.m).collect());
+    let n = modes.len() as f64;
+    let (x_pairs, entries) = if whole {
+        (xs * (xs + 1.0) / 2.0, n * n)
+    } else {
+        (xs, n)
+    };
+    1.3 * (x_pairs * nx as f64 * ny as f64 + entries * ny as f64 + (nx * ny) as f64 * 30.0)
+}
+
+/// Bytes the finest grid's kernel takes while [`modal_added_mass`] or [`diagonal_added_mass`]
+/// runs (the corner antiderivatives and the kernel quadrant, 8 bytes a cell each).
+pub fn memory_estimate_bytes(modes: &[Mode]) -> f64 {
+    let (nx, ny) = cells_for(modes);
+    16.0 * (nx + 1) as f64 * (ny + 1) as f64
 }
 
 /// The finest grid for a mode set: [`CELLS_PER_HALF_WAVE`] cells per half-wave of the highest

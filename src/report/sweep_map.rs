@@ -1,7 +1,8 @@
 //! `sweep.svg`: the charge–standoff map of a [`crate::sweep`] run, log axes (standoff across,
 //! charge mass up), iso-lines of w_max/h (0.5, the linear theory's limit, in bold) by marching
 //! squares on log10(w_max/h), iso-lines of the shock factor √C/R (straight in log–log), and the
-//! points outside the model's validity shaded. Plain SVG text, deterministic.
+//! points outside the model's validity shaded by the bound they fail (large deflection,
+//! cavitation, or both overlaid). Plain SVG text, deterministic.
 
 use crate::numfmt::sig;
 use crate::report::svg::tick_label;
@@ -16,6 +17,10 @@ const TOP: f64 = 50.0;
 const BOTTOM: f64 = 60.0;
 /// Iso-levels of w_max/h drawn when inside the data.
 const DEFLECTION_LEVELS: [f64; 10] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0];
+/// The shade of a point whose w_max/h exceeds the linear limit (Sec. 5.1).
+const LARGE_DEFLECTION_SHADE: &str = "fill=\"#ef6c00\" fill-opacity=\"0.25\"";
+/// The shade of a point below τ/T0 = 2.1, where cavitation matters (Sec. 5.2.2).
+const CAVITATION_SHADE: &str = "fill=\"#5c6bc0\" fill-opacity=\"0.25\"";
 /// Iso-levels of the shock factor \[kg^½/m\].
 const SHOCK_FACTOR_LEVELS: [f64; 9] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0];
 
@@ -140,16 +145,25 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
         };
         (lo.min(hi), lo.max(hi))
     };
+    // Each failed bound its own shade (both: the two overlaid), so the map says why.
     for i in 0..charges.len() {
         for j in 0..standoffs.len() {
-            if !at(i, j).valid {
-                let ((x0, x1), (y0, y1)) = (half(&xs, j), half(&ys, i));
-                let _ = writeln!(
-                    s,
-                    "<rect x=\"{x0:.1}\" y=\"{y0:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"#9e9e9e\" fill-opacity=\"0.35\"/>",
-                    (x1 - x0).max(1.0),
-                    (y1 - y0).max(1.0)
-                );
+            let Some(reason) = at(i, j).invalid_reason else {
+                continue;
+            };
+            let ((x0, x1), (y0, y1)) = (half(&xs, j), half(&ys, i));
+            for (fails, fill) in [
+                (reason.cavitation(), CAVITATION_SHADE),
+                (reason.large_deflection(), LARGE_DEFLECTION_SHADE),
+            ] {
+                if fails {
+                    let _ = writeln!(
+                        s,
+                        "<rect x=\"{x0:.1}\" y=\"{y0:.1}\" width=\"{:.1}\" height=\"{:.1}\" {fill}/>",
+                        (x1 - x0).max(1.0),
+                        (y1 - y0).max(1.0)
+                    );
+                }
             }
         }
     }
@@ -241,7 +255,8 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
     }
     // Legend.
     let lx = px1 + 16.0;
-    let entries: [(&str, &str); 4] = [
+    // (line style or area fill, label)
+    let entries: [(&str, &str); 5] = [
         (
             "stroke=\"#c62828\" stroke-width=\"2.5\"",
             "w_max/h = 0.5 (linear limit)",
@@ -251,14 +266,15 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
             "stroke=\"#1565c0\" stroke-width=\"1\" stroke-dasharray=\"5,4\"",
             "shock factor √C/R [kg^½/m]",
         ),
-        ("", "outside validity (shaded)"),
+        (LARGE_DEFLECTION_SHADE, "invalid: w_max/h > 0.5"),
+        (CAVITATION_SHADE, "invalid: τ/T0 < 2.1"),
     ];
     for (k, (style, label)) in entries.iter().enumerate() {
         let ly = py0 + 14.0 + 22.0 * k as f64;
-        if style.is_empty() {
+        if style.starts_with("fill=") {
             let _ = writeln!(
                 s,
-                "<rect x=\"{lx}\" y=\"{:.1}\" width=\"24\" height=\"12\" fill=\"#9e9e9e\" fill-opacity=\"0.35\"/>",
+                "<rect x=\"{lx}\" y=\"{:.1}\" width=\"24\" height=\"12\" {style}/>",
                 ly - 6.0
             );
         } else {
@@ -266,6 +282,13 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
         }
         s.push_str(&text(lx + 30.0, ly + 4.0, "start", 11, label));
     }
+    s.push_str(&text(
+        lx,
+        py0 + 14.0 + 22.0 * entries.len() as f64,
+        "start",
+        10,
+        "T0 = 1/(4 f0), f0 in air",
+    ));
     s.push_str("</svg>\n");
     s
 }

@@ -255,6 +255,79 @@ impl Scenario {
         }
     }
 
+    /// Refuse a set-up phase that would run for minutes before the first result: the exact
+    /// added mass ([`crate::model::rayleigh::work_estimate`]), the wet eigenproblem of
+    /// `modes --coupled` and the dense exponential of a coupled run, estimated from the mode
+    /// count before any of it starts, the estimate in the message.
+    pub fn check_setup_work(&self, purpose: SetupFor) -> Result<(), InputError> {
+        use crate::model::added_mass::AddedMassModel;
+        let Some(Structure::Plate {
+            plate,
+            modes_per_direction,
+            added_mass,
+        }) = &self.structure
+        else {
+            return Ok(());
+        };
+        let modes = crate::model::basis::odd_modes(*modes_per_direction);
+        let n = modes.len() as f64;
+        let states = if plate.rotary_inertia { 3.0 * n } else { n };
+        let exact = matches!(
+            added_mass,
+            AddedMassModel::Rayleigh | AddedMassModel::RayleighCoupled
+        );
+        let (work, what) = match purpose {
+            SetupFor::Modes => (
+                crate::model::rayleigh::work_estimate(&modes, false),
+                "the exact uncoupled added mass of every mode",
+            ),
+            SetupFor::ModesCoupled => (
+                crate::model::rayleigh::work_estimate(&modes, true) + 30.0 * states.powi(3),
+                "the full exact added-mass matrix and the wet eigenproblem",
+            ),
+            SetupFor::Run if *added_mass == AddedMassModel::RayleighCoupled => (
+                crate::model::rayleigh::work_estimate(&modes, true)
+                    + 30.0 * (if plate.rotary_inertia { 7.0 } else { 3.0 } * n).powi(3),
+                "the full exact added-mass matrix and the coupled system's matrix exponential",
+            ),
+            SetupFor::Run if exact => (
+                crate::model::rayleigh::work_estimate(&modes, true),
+                "the exact added-mass matrix",
+            ),
+            SetupFor::Run => return Ok(()),
+        };
+        let bytes = crate::model::rayleigh::memory_estimate_bytes(&modes);
+        if bytes > MAX_SETUP_BYTES {
+            return Err(InputError::Field {
+                file: self.file.clone(),
+                field: "structure.modes".into(),
+                value: modes_per_direction.to_string(),
+                expected: format!(
+                    "fewer modes: the exact added mass of {} modes needs a grid of {:.1e} bytes, more than the limit of {MAX_SETUP_BYTES:.0e}; lower structure.modes",
+                    modes.len(),
+                    bytes
+                ),
+            });
+        }
+        if work > MAX_SETUP_WORK {
+            return Err(InputError::Field {
+                file: self.file.clone(),
+                field: "structure.modes".into(),
+                value: modes_per_direction.to_string(),
+                expected: format!(
+                    "fewer modes: {what} for {} modes would take about {work:.1e} multiply–adds before the first result, more than the limit of {MAX_SETUP_WORK:.0e} (about a minute and a half); lower structure.modes{}",
+                    modes.len(),
+                    if exact && purpose == SetupFor::Run {
+                        ", or use added_mass = \"greenspon\" or \"improved\" (closed forms)"
+                    } else {
+                        ""
+                    }
+                ),
+            });
+        }
+        Ok(())
+    }
+
     /// Load, structure and solver of a `simulate` scenario.
     pub fn simulation(&self) -> Result<(IncidentWave, &Structure, Solver), InputError> {
         let load = self
@@ -346,6 +419,16 @@ impl Scenario {
     pub fn sweep_inputs(
         &self,
     ) -> Result<(crate::sweep::SweepInputs<'_>, crate::sweep::SweepGrid), InputError> {
+        if self.fluid_model == FluidModel::Retarded {
+            // A sweep point must be exactly `simulate` of that point: refuse rather than run
+            // DAA1 in place of the exact acoustics the file names.
+            return Err(InputError::Field {
+                file: self.file.clone(),
+                field: "fluid.model".into(),
+                value: "retarded".into(),
+                expected: "\"daa1\": `sweep` runs the DAA1 model at every point; the exact acoustics (\"retarded\") is for `simulate` of one point".into(),
+            });
+        }
         let (_, structure, solver) = self.simulation()?;
         let grid = self.sweep.ok_or_else(|| InputError::Malformed {
             file: self.file.clone(),
@@ -376,6 +459,17 @@ impl Scenario {
                 expected: "\"plate\": `sweep` maps w_max/h".into(),
             });
         };
+        // `sweep` writes no time series, so its peaks need not follow output_every: NSFD and
+        // RK4 take theirs over the output samples, so they output at every step here (the
+        // peak over the Δt grid); the exact scheme finds that peak at any output interval.
+        let solver = if solver.scheme == crate::schemes::Scheme::Exact {
+            solver
+        } else {
+            Solver {
+                output_every: 1,
+                ..solver
+            }
+        };
         Ok((
             crate::sweep::SweepInputs {
                 fluid: self.fluid,
@@ -389,6 +483,25 @@ impl Scenario {
             grid,
         ))
     }
+}
+
+/// Most multiply–adds of a set-up phase before the first result (about 10⁹ a second on one
+/// core here: a minute and a half).
+pub const MAX_SETUP_WORK: f64 = 1e11;
+
+/// Most memory \[bytes\] the exact added mass's grid may take (a quarter of this 24 GiB
+/// machine's memory, so a typing slip in `modes` cannot exhaust it).
+pub const MAX_SETUP_BYTES: f64 = 4e9;
+
+/// Which set-up [`Scenario::check_setup_work`] estimates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetupFor {
+    /// `modes`: closed forms and the exact uncoupled added mass.
+    Modes,
+    /// `modes --coupled`.
+    ModesCoupled,
+    /// `simulate` and `sweep`: the modal system.
+    Run,
 }
 
 #[cfg(test)]

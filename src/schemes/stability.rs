@@ -124,7 +124,8 @@ pub struct Unstable {
     /// Index of the mode with the largest spectral radius.
     pub mode_index: usize,
     pub spectral_radius: f64,
-    /// The largest step found stable for every mode (bisection below the requested one).
+    /// The largest step found stable for every mode (bisection below the requested one),
+    /// rounded down to three significant digits and checked stable itself.
     pub largest_stable_step_s: f64,
 }
 
@@ -156,36 +157,48 @@ pub fn check(scheme: Scheme, system: &ModalSystem, dt_s: f64) -> Result<(), Unst
     if stable(rho) {
         return Ok(());
     }
-    // The modes that are unstable at dt bound the step; bisect on them.
-    let (ms, rc) = (
-        system.areal_mass_kg_per_m2,
-        system.fluid.impedance_pa_s_per_m(),
-    );
-    let unstable: Vec<usize> = all
-        .into_iter()
-        .filter(|&k| !stable(spectral_radius(scheme, &system.modes[k], ms, rc, dt_s)))
-        .collect();
+    // Bisect on every mode (a mode stable at dt need not be at a smaller step), then round the
+    // step down to the three digits the message prints, and lower it until that printed step
+    // passes this same check: the advice is always a step the run accepts.
+    let stable_at = |dt: f64| stable(worst(scheme, system, &all, dt).1);
     let (mut lo, mut hi) = (dt_s, dt_s);
     for _ in 0..200 {
         lo /= 2.0;
-        if stable(worst(scheme, system, &unstable, lo).1) {
+        if stable_at(lo) {
             break;
         }
         hi = lo;
     }
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if stable(worst(scheme, system, &unstable, mid).1) {
+        if stable_at(mid) {
             lo = mid;
         } else {
             hi = mid;
         }
+    }
+    let mut advice = round_down_sig3(lo);
+    for _ in 0..1000 {
+        if stable_at(advice) {
+            break;
+        }
+        advice = round_down_sig3(advice * (1.0 - 1e-3));
     }
     Err(Unstable {
         scheme,
         time_step_s: dt_s,
         mode_index,
         spectral_radius: rho,
-        largest_stable_step_s: lo,
+        largest_stable_step_s: advice,
     })
+}
+
+/// `x` > 0 rounded down to three significant digits (1.2679e-6 → 1.26e-6), as a value whose
+/// printed form (`sig(x, 3)`) is itself.
+fn round_down_sig3(x: f64) -> f64 {
+    let scale = 10f64.powi(x.log10().floor() as i32 - 2);
+    let digits = (x / scale).floor();
+    // The product can land one ulp above x; step down a digit if so.
+    let y = digits * scale;
+    if y > x { (digits - 1.0) * scale } else { y }
 }

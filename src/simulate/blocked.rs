@@ -31,25 +31,47 @@ pub(super) fn run(
     control: RunControl,
     mut record: impl FnMut(Sample, f64, &mut RunSummary) -> Result<Sample, SimulationError>,
 ) -> Result<RunSummary, SimulationError> {
+    // The whole, kept for a run on this thread alone if a worker cannot be started.
+    let whole = (control.threads > 1).then(|| blocked.clone());
     let mut parts = blocked.split(control.threads.max(1));
     let mut first = parts.remove(0);
     std::thread::scope(|scope| {
+        let wanted = parts.len();
         let workers: Vec<(Sender<Job>, Receiver<Done>)> = parts
             .into_iter()
-            .map(|mut part| {
+            .filter_map(|mut part| {
                 let (to_worker, jobs) = channel::<Job>();
                 let (to_main, from_worker) = channel::<Done>();
-                scope.spawn(move || {
-                    for (load, first_output, every) in jobs {
-                        let sums = part.advance(&load, first_output, every);
-                        if to_main.send((sums, part.first_non_finite())).is_err() {
-                            break;
+                std::thread::Builder::new()
+                    .spawn_scoped(scope, move || {
+                        for (load, first_output, every) in jobs {
+                            let sums = part.advance(&load, first_output, every);
+                            if to_main.send((sums, part.first_non_finite())).is_err() {
+                                break;
+                            }
                         }
-                    }
-                });
-                (to_worker, from_worker)
+                    })
+                    .ok()
+                    .map(|_| (to_worker, from_worker))
             })
             .collect();
+        if workers.len() < wanted
+            && let Some(mut whole) = whole
+        {
+            // A thread could not be started (the system's limits): the started ones end as
+            // their job channels close, and this thread steps every group itself.
+            drop(workers);
+            return run_blocks(
+                system,
+                solver,
+                steps,
+                &mut whole,
+                &[],
+                &mut summary,
+                control,
+                &mut record,
+            );
+        }
         // The workers end when their job channels close, as `workers` drops at the end.
         run_blocks(
             system,

@@ -103,6 +103,14 @@ pub enum SimulationError {
         value: f64,
         t_s: f64,
     },
+    #[error(
+        "solver.output_every = {output_every} is more than the run's {steps} steps: with scheme = \"{scheme}\" the peak is taken over the output samples, and there would be none after t = 0; lower solver.output_every (or use scheme = \"exact\", whose peak is over every step)"
+    )]
+    NoOutput {
+        output_every: u64,
+        steps: u64,
+        scheme: &'static str,
+    },
     #[error("interrupted at t = {t_s} s: no result is written")]
     Interrupted { t_s: f64 },
     #[error("writing the output")]
@@ -170,6 +178,46 @@ pub struct RunSummary {
     pub samples: u64,
 }
 
+impl RunSummary {
+    /// Whether the peak |w| lies on the last instant the run looked at (its last step, or its
+    /// last output when the peak is over the outputs): the maximum may then come after the
+    /// run's end.
+    pub fn peak_at_end(&self, solver: &Solver) -> bool {
+        let dt = solver.time_step_s;
+        let last_step = if self.peak_on_every_step {
+            self.steps
+        } else {
+            let every = solver.output_every.max(1);
+            self.steps / every * every
+        };
+        self.peak_abs_deflection_m > 0.0 && self.peak_time_s >= (last_step as f64 - 0.5) * dt
+    }
+}
+
+/// The warning of a peak at the run's end ([`RunSummary::peak_at_end`]), where `t_s` is its time.
+pub fn peak_at_end_warning(t_s: f64) -> String {
+    format!(
+        "the peak |w| is at the end of the run (t = {} s): the maximum may come later, so this is a lower bound; lengthen solver.duration",
+        crate::numfmt::sig(t_s, 4)
+    )
+}
+
+/// The warning of a plate loaded by an exponential wave whose τ/T0 is below the paper's bound
+/// (T0 = 1/(4 f0), Sec. 3.3; τ/T0 ≥ [`crate::model::plate::MIN_DECAY_OVER_T0`], Sec. 5.2.2 and
+/// Fig. 10), if it is.
+pub fn decay_warning(plate: &crate::model::plate::Plate, decay_time_s: f64) -> Option<String> {
+    let ratio = decay_time_s / plate.reference_period_t0_s();
+    (ratio < crate::model::plate::MIN_DECAY_OVER_T0).then(|| {
+        format!(
+            "τ/T0 = {} is below {} (τ = {} s, T0 = 1/(4 f0) = {} s): there the paper finds cavitation, which the plate model does not carry, starting to matter (Sec. 5.2.2, Fig. 10), so the result may be off",
+            crate::numfmt::sig(ratio, 3),
+            crate::model::plate::MIN_DECAY_OVER_T0,
+            crate::numfmt::sig(decay_time_s, 4),
+            crate::numfmt::sig(plate.reference_period_t0_s(), 4)
+        )
+    })
+}
+
 /// Optional feedback for long runs.
 #[derive(Default, Clone, Copy)]
 pub struct RunControl<'a> {
@@ -210,14 +258,16 @@ pub fn check_run(system: &ModalSystem, solver: &Solver) -> Result<u64, Simulatio
         });
     }
     let steps = step_count(solver.time_step_s, solver.duration_s);
-    // A coupled step is a dense product: its work grows as the square of the states (3 per
-    // mode, 7 with the rotations).
-    let per_step = match (&system.fluid_coupling, &system.rotary) {
-        (Some(_), None) => 9.0 * (system.modes.len() as f64).powi(2),
-        (Some(_), Some(_)) => 49.0 * (system.modes.len() as f64).powi(2),
-        (None, _) => system.modes.len() as f64,
-    };
-    let mode_steps = steps as f64 * per_step;
+    if solver.output_every > steps && !at_output_interval(solver) {
+        // The peak of these runs is taken over the output samples: with none after t = 0 it
+        // would be reported as 0.
+        return Err(SimulationError::NoOutput {
+            output_every: solver.output_every,
+            steps,
+            scheme: solver.scheme.name(),
+        });
+    }
+    let mode_steps = steps as f64 * work_per_step(system);
     if mode_steps > MAX_MODE_STEPS {
         return Err(SimulationError::TooMuchWork {
             mode_steps,
@@ -232,6 +282,17 @@ pub fn check_run(system: &ModalSystem, solver: &Solver) -> Result<u64, Simulatio
         }
     })?;
     Ok(steps)
+}
+
+/// The work of one step of `system` in mode-steps: its modes, or for modes coupled through the
+/// fluid the dense product, whose work grows as the square of the states (3 per mode, 7 with the
+/// rotations).
+pub fn work_per_step(system: &ModalSystem) -> f64 {
+    match (&system.fluid_coupling, &system.rotary) {
+        (Some(_), None) => 9.0 * (system.modes.len() as f64).powi(2),
+        (Some(_), Some(_)) => 49.0 * (system.modes.len() as f64).powi(2),
+        (None, _) => system.modes.len() as f64,
+    }
 }
 
 fn first_non_finite(st: &ModalStates) -> Option<(&'static str, f64)> {

@@ -384,7 +384,7 @@ fn sweep_writes_its_map_into_its_own_folder_only() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,valid"
+        "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,tau_over_t0,valid,invalid_reason"
     );
     assert_eq!(lines.len(), 1 + 3 * 4);
     assert!(
@@ -421,6 +421,62 @@ fn sweep_writes_its_map_into_its_own_folder_only() {
     let refused = run(&theirs);
     assert_eq!(refused.status.code(), Some(2));
     assert!(!theirs.join("sweep.csv").exists());
+    // Issue 23: a symlink put at one of sweep's own names once had the user's file it points
+    // to overwritten. The link is replaced, its target left as it was.
+    #[cfg(unix)]
+    {
+        let precious = dir.path().join("precious.txt");
+        std::fs::write(&precious, "mine, not a sweep").unwrap();
+        std::fs::remove_file(out_dir.join("sweep.csv")).unwrap();
+        std::os::unix::fs::symlink(&precious, out_dir.join("sweep.csv")).unwrap();
+        let linked = run(&out_dir);
+        crate::support::assert_success(&linked);
+        assert_eq!(
+            std::fs::read_to_string(&precious).unwrap(),
+            "mine, not a sweep"
+        );
+        let meta = std::fs::symlink_metadata(out_dir.join("sweep.csv")).unwrap();
+        assert!(meta.is_file(), "sweep.csv is a new file, not the link");
+        assert_eq!(
+            std::fs::read_to_string(out_dir.join("sweep.csv")).unwrap(),
+            csv
+        );
+    }
+    // Nothing of a run is left beside the folder (the pair is swapped in as one folder).
+    let beside: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("undex-daa"))
+        .collect();
+    assert!(beside.is_empty(), "{beside:?}");
+}
+
+/// Issue 23: `sweep` once ran DAA1 for a scenario naming the exact acoustics.
+#[test]
+fn sweep_refuses_the_retarded_fluid_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = scenario(
+        dir.path(),
+        "retarded.toml",
+        &format!(
+            "[fluid]\nmodel = \"retarded\"\n{}",
+            SWEEP.replace("[structure]", "[structure]\nbaffle = true")
+        ),
+    );
+    let out = bin()
+        .arg("sweep")
+        .arg(&p)
+        .arg("--out")
+        .arg(dir.path().join("map"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("fluid.model") && err.contains("retarded"),
+        "{err}"
+    );
+    assert!(!dir.path().join("map").exists());
 }
 
 #[test]
@@ -454,6 +510,18 @@ fn sweep_needs_a_grid_a_tnt_load_and_a_plate() {
             "unknown_key.toml",
             SWEEP.replace("points = 4,", "points = 4, step = 2,"),
             "step",
+        ),
+        // Issue 23: a 200 × 200 map of heavy points (hours) once started; refused up front with
+        // the estimate, as `simulate` refuses a run too long.
+        (
+            "too_much_work.toml",
+            SWEEP
+                .replace("points = 3 }", "points = 200 }")
+                .replace("points = 4,", "points = 200,")
+                .replace("output_every = 50", "output_every = 1")
+                .replace("time_step = 1e-7", "time_step = 1e-8")
+                .replace("duration = 1e-3", "duration = 1e-2"),
+            "mode-steps (40000 points",
         ),
     ];
     for (name, text, needle) in cases {

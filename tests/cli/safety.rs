@@ -435,6 +435,71 @@ fn a_file_put_at_the_output_path_during_a_run_is_not_replaced() {
     );
 }
 
+/// Issue 23: phases that do not poll (the exact added-mass matrix and the wet eigenproblem of
+/// `modes --coupled`, the coupled set-up of `simulate`) once ignored SIGINT and SIGTERM for
+/// 18–60 s. Each now ends within about a second of the signal, with exit 130 and no temporary
+/// file left.
+#[test]
+fn every_phase_ends_within_a_second_of_an_interrupt() {
+    let dir = tempfile::tempdir().unwrap();
+    // About 4 s of set-up before the first row (20 × 20 modes, the full exact added mass).
+    let plate = r#"
+[load]
+kind = "step"
+peak_pressure = 1e6
+[structure]
+kind = "plate"
+length_x = 0.1
+length_y = 0.1
+density = 7800
+modes = 20
+added_mass = "rayleigh_coupled"
+material = { kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, thickness = 5.76e-3 }
+[solver]
+scheme = "exact"
+time_step = 1e-7
+duration = 1e-4
+"#;
+    let scenario = write(dir.path(), "heavy.toml", plate);
+    let out = dir.path().join("out.csv");
+    for (args, signal) in [
+        (vec!["modes", "--coupled"], "-INT"),
+        (vec!["simulate", "--out", out.to_str().unwrap()], "-TERM"),
+    ] {
+        let child = bin()
+            .args(&args[..1])
+            .arg(&scenario)
+            .args(&args[1..])
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(700));
+        let sent = Instant::now();
+        let status = Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let o = child.wait_with_output().unwrap();
+        let took = sent.elapsed();
+        assert_eq!(o.status.code(), Some(130), "{args:?}: {}", stderr(&o));
+        assert!(
+            took < Duration::from_millis(1500),
+            "{args:?} took {took:?} after {signal}"
+        );
+        let names: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+            .collect();
+        assert_eq!(
+            names,
+            vec!["heavy.toml"],
+            "{args:?}: no output and no temporary file"
+        );
+    }
+}
+
 #[test]
 fn an_interrupted_or_failed_simulate_leaves_no_temporary_file() {
     let dir = tempfile::tempdir().unwrap();
@@ -496,6 +561,124 @@ fn write_errors_on_stdout_are_errors() {
     assert_eq!(o.status.code(), Some(2), "list > /dev/full: {}", stderr(&o));
 }
 
+/// Issue 23: a closed standard output (`>&-`) or one open for reading only (`1</dev/null`)
+/// once exited 0 with nothing written; `--help` and `--version` into `/dev/full` likewise.
+#[test]
+fn a_closed_or_read_only_stdout_is_an_output_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = write(dir.path(), "s.toml", &example("steel_step.toml"));
+    let exe = env!("CARGO_BIN_EXE_undex-daa");
+    for args in [
+        vec!["modes", scenario.to_str().unwrap()],
+        vec!["simulate", scenario.to_str().unwrap()],
+        vec!["list"],
+        vec!["--version"],
+        vec!["--help"],
+    ] {
+        let closed = Command::new("sh")
+            .arg("-c")
+            .arg("exe=$1; shift; \"$exe\" \"$@\" >&-")
+            .arg("sh")
+            .arg(exe)
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(
+            closed.status.code(),
+            Some(2),
+            "{args:?} >&-: {}",
+            stderr(&closed)
+        );
+        assert!(
+            stderr(&closed).contains("standard output is closed"),
+            "{}",
+            stderr(&closed)
+        );
+        let read_only = bin()
+            .args(&args)
+            .stdout(std::fs::File::open("/dev/null").unwrap())
+            .output()
+            .unwrap();
+        assert_eq!(
+            read_only.status.code(),
+            Some(2),
+            "{args:?} 1</dev/null: {}",
+            stderr(&read_only)
+        );
+        assert!(
+            stderr(&read_only).contains("not open for writing"),
+            "{}",
+            stderr(&read_only)
+        );
+    }
+    for flag in ["--help", "--version"] {
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let o = bin().arg(flag).stdout(full).output().unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{flag} > /dev/full: {}",
+            stderr(&o)
+        );
+        assert!(
+            stderr(&o).contains("No space left on device"),
+            "{}",
+            stderr(&o)
+        );
+    }
+    // A shell's `> /dev/null` is a writable output: exit 0.
+    let o = bin()
+        .arg("modes")
+        .arg(&scenario)
+        .stdout(
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open("/dev/null")
+                .unwrap(),
+        )
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+/// Issue 23: a full standard error (`2>/dev/full`) once panicked in `eprintln!`. The summary and
+/// warnings are lost, but the run is done: exit 0, the file written, no panic.
+#[test]
+fn a_full_stderr_is_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = write(dir.path(), "s.toml", &example("steel_step.toml"));
+    let out = dir.path().join("out.csv");
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let o = bin()
+        .arg("simulate")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .stderr(full)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    assert!(std::fs::read_to_string(&out).unwrap().starts_with("t_s,"));
+    // An error with a full stderr: the status still says so.
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let o = bin()
+        .arg("simulate")
+        .arg(dir.path().join("missing.toml"))
+        .stderr(full)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
+
 #[test]
 fn unstable_steps_are_refused_before_the_run_with_the_largest_stable_step() {
     // NSFD at 5 µs on a 0.3 × 0.5 m aluminium plate with 144 modes once printed |w| ≈ 2e8 m
@@ -526,12 +709,49 @@ duration = 5e-3
     for needle in [
         "\"nsfd\" is unstable",
         "mode (23,1)",
-        "largest stable step is about 2.58e-6 s",
+        "largest stable step is about 2.5",
         "\"exact\"",
     ] {
         assert!(err.contains(needle), "`{needle}` not in {err}");
     }
     assert!(o.stdout.is_empty(), "no row is printed");
+    // The advice leads to a step that is accepted (issue 23: "about 1.26e-6" was once refused
+    // again at 1.26e-6, since the printed step was rounded up and only the modes unstable at
+    // the first step were searched).
+    for (scheme, time_step) in [
+        ("nsfd", "5e-6"),
+        ("rk4", "5e-6"),
+        ("nsfd", "2.6e-6"),
+        ("rk4", "1.3e-5"),
+    ] {
+        let text = alu
+            .replace("\"nsfd\"", &format!("\"{scheme}\""))
+            .replace("time_step = 5e-6", &format!("time_step = {time_step}"));
+        let s = write(dir.path(), "alu_advice.toml", &text);
+        let o = bin().arg("simulate").arg(&s).output().unwrap();
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{scheme} at {time_step}: {err}");
+        let advice = err
+            .split("largest stable step is about ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .unwrap_or_else(|| panic!("no advice in {err}"));
+        let s = write(
+            dir.path(),
+            "alu_advice.toml",
+            &text.replace(
+                &format!("time_step = {time_step}"),
+                &format!("time_step = {advice}"),
+            ),
+        );
+        let o = bin().arg("simulate").arg(&s).output().unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{scheme}: the advised step {advice} (from {time_step}) is refused: {}",
+            stderr(&o)
+        );
+    }
     // The same plate with the exact integrator runs at that step.
     let s = write(
         dir.path(),

@@ -62,14 +62,40 @@ fn every_point_is_what_simulate_gives_and_deflection_falls_with_standoff() {
 }
 
 #[test]
-fn validity_follows_the_papers_two_limits() {
+fn validity_follows_the_papers_two_limits_with_its_t0() {
     let s = example();
     let points = sweep::run(&inputs(&s), &s.sweep.unwrap(), 2, &|_| {}).unwrap();
+    // The example is the paper's thick CFRP plate, whose T0 = 1/(4 f0) the paper prints as
+    // 86 µs (Sec. 3.3; ±0.5 µs of rounding, 0.6 %). With T0 = 1/f0 (the defect of issue 23)
+    // τ/T0 is four times smaller.
+    let t0_printed_s = 86e-6;
+    let tol_printed_rel = 0.5 / 86.0;
     for p in &points {
-        let expected = p.w_max_over_h <= 0.5 && p.decay_over_period >= sweep::MIN_DECAY_OVER_PERIOD;
-        assert_eq!(p.valid, expected, "{p:?}");
+        let ratio = p.tau_over_t0 / (p.decay_time_s / t0_printed_s);
+        assert!(
+            (ratio - 1.0).abs() < tol_printed_rel,
+            "τ/T0 = {} against τ/(86 µs) = {} (ratio {ratio})",
+            p.tau_over_t0,
+            p.decay_time_s / t0_printed_s
+        );
+        let reason = p.invalid_reason.map(|r| r.label());
+        let expected = match (p.w_max_over_h > 0.5, p.tau_over_t0 < 2.1) {
+            (false, false) => None,
+            (true, false) => Some("large_deflection"),
+            (false, true) => Some("cavitation"),
+            (true, true) => Some("both"),
+        };
+        assert_eq!(reason, expected, "{p:?}");
+        assert_eq!(p.valid(), expected.is_none());
     }
+    // The coarse grid holds points of every kind but "both" is not needed: at least one valid
+    // and one invalid point, so the map is not uniform.
+    assert!(points.iter().any(|p| p.valid()) && points.iter().any(|p| !p.valid()));
     let csv = sweep::to_csv(&points);
-    assert!(csv.starts_with("charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,valid\n"));
+    assert!(csv.starts_with("charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,tau_over_t0,valid,invalid_reason\n"));
     assert_eq!(csv.lines().count(), points.len() + 1);
+    for (line, p) in csv.lines().skip(1).zip(&points) {
+        let last = line.rsplit(',').next().unwrap();
+        assert_eq!(last, p.invalid_reason.map_or("", |r| r.label()), "{line}");
+    }
 }

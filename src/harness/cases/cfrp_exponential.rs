@@ -257,7 +257,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let (original, improved) = (&r.original, &r.improved);
 
     let f0 = plate.frequency_in_air_hz(Mode { m: 1, n: 1 });
-    let t0 = 1.0 / (4.0 * f0);
+    let t0 = plate.reference_period_t0_s();
     checks.add(Check {
         name: "T0 = 1/(4 f0)".into(),
         source: t0_stated.source(),

@@ -68,7 +68,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         ),
         ..Check::default()
     });
-    let t0 = 1.0 / (4.0 * f0);
+    let t0 = plate.reference_period_t0_s();
     let tau_at = |psi: f64| psi * ms / rc;
     let bound_cause = format!(
         "with T0 = 1/(4 f0) = {} µs (stated in Sec. 3.3) and τ = ψ·ms/(ρw·cw), ψ = {PSI_UPPER} gives τ/T0 = {} and ψ = {PSI_LOWER} gives {}: the stated pairs ({}, {PSI_UPPER}) and ({}, {PSI_LOWER}) are not consistent with the paper's own T0",
