@@ -188,6 +188,32 @@ impl Stdout {
     }
 }
 
+/// Longest line of an error message printed whole: a value echoed from the input (a 500 kB
+/// TOML string) is cut in its middle, so that the line's start (the file and field) and its end
+/// (what was expected) stay, with the count of what was left out.
+const MAX_MESSAGE_LINE_CHARS: usize = 1200;
+
+/// `text` with every line longer than [`MAX_MESSAGE_LINE_CHARS`] cut in its middle.
+pub fn cut_long_lines(text: &str) -> String {
+    let (head, tail) = (400, 600);
+    text.lines()
+        .map(|line| {
+            let chars: Vec<char> = line.chars().collect();
+            if chars.len() <= MAX_MESSAGE_LINE_CHARS {
+                line.to_string()
+            } else {
+                format!(
+                    "{} … ({} characters not shown) … {}",
+                    chars[..head].iter().collect::<String>(),
+                    chars.len() - head - tail,
+                    chars[chars.len() - tail..].iter().collect::<String>()
+                )
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 /// What a failed parse prints, and the exit status: `--help` and `--version` go to standard
 /// output (exit 0, or 2 with a message if it cannot be written: closed, read-only or full), a
 /// usage error to standard error (exit 2).

@@ -14,7 +14,7 @@ fn main() {
         Ok(code) => code,
         Err(e) if cli::is_closed_pipe(&e) => 0,
         Err(e) => {
-            cli::say!("error: {e:#}");
+            cli::say!("error: {}", cli::cut_long_lines(&format!("{e:#}")));
             if undex_daa::files::interrupt::requested() {
                 130
             } else {

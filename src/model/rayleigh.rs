@@ -174,11 +174,17 @@ pub fn separable_matrix_kg(
     modes: &[(usize, usize)],
 ) -> DMatrix<f64> {
     let n = modes.len();
-    let entries: Vec<(usize, usize)> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).collect();
+    let entries = row_major(n);
     let values = separable_entries_kg(
         fluid, length_x_m, length_y_m, x_shapes, y_shapes, modes, &entries,
     );
-    DMatrix::from_column_slice(n, n, &values)
+    DMatrix::from_row_slice(n, n, &values)
+}
+
+/// Every entry (i, j) of an n × n matrix, row by row: the order in which the factor pairs'
+/// correlations are first met, and so which of S_ab, S_ba (equal but for rounding) is computed.
+fn row_major(n: usize) -> Vec<(usize, usize)> {
+    (0..n).flat_map(|i| (0..n).map(move |j| (i, j))).collect()
 }
 
 /// The entries (i, j) of [`separable_matrix_kg`] listed in `entries` only, each computed exactly
@@ -248,8 +254,8 @@ fn matrix_on_grid(
     ny: usize,
 ) -> DMatrix<f64> {
     let n = modes.len();
-    let entries: Vec<(usize, usize)> = (0..n).flat_map(|j| (0..n).map(move |i| (i, j))).collect();
-    DMatrix::from_column_slice(
+    let entries = row_major(n);
+    DMatrix::from_row_slice(
         n,
         n,
         &entries_on_grid(fluid, basis, modes, nx, ny, &entries),

@@ -266,8 +266,8 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
             "stroke=\"#1565c0\" stroke-width=\"1\" stroke-dasharray=\"5,4\"",
             "shock factor √C/R [kg^½/m]",
         ),
-        (LARGE_DEFLECTION_SHADE, "invalid: w_max/h > 0.5"),
-        (CAVITATION_SHADE, "invalid: τ/T0 < 2.1"),
+        (LARGE_DEFLECTION_SHADE, "invalid: w_max/h &gt; 0.5"),
+        (CAVITATION_SHADE, "invalid: τ/T0 &lt; 2.1"),
     ];
     for (k, (style, label)) in entries.iter().enumerate() {
         let ly = py0 + 14.0 + 22.0 * k as f64;

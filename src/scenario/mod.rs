@@ -115,6 +115,9 @@ pub struct Scenario {
     pub solver: Option<Solver>,
     /// The charge–standoff grid of `sweep` (`[sweep]`); `simulate` runs the `[load]` point.
     pub sweep: Option<crate::sweep::SweepGrid>,
+    /// Fields given that `fluid.model = "retarded"` does not use (the exact acoustics has its
+    /// own integrator and carries the water's inertia itself).
+    pub unused_by_retarded: Vec<&'static str>,
 }
 
 impl Scenario {
@@ -217,6 +220,17 @@ impl Scenario {
                     ));
                 }
             }
+        }
+        for field in &self.unused_by_retarded {
+            w.push(format!(
+                "{}: {field} is not used with fluid.model = \"retarded\": the exact acoustics {}",
+                self.file.display(),
+                if *field == "solver.scheme" {
+                    "has its own integrator (Newmark's average acceleration with a trapezoidal convolution)"
+                } else {
+                    "carries the water's inertia itself"
+                }
+            ));
         }
         if let (FluidModel::Retarded, Some(Structure::Plate { added_mass, .. })) =
             (self.fluid_model, &self.structure)

@@ -304,15 +304,29 @@ fn parse_typed<L: LoadSection, S: StructureSection>(
             )?,
         },
     };
+    // What the exact acoustics does not use, said once as a warning ([`Scenario::warnings`]).
+    let mut unused_by_retarded = Vec::new();
+    if fluid_model == FluidModel::Retarded {
+        if raw.solver.as_ref().is_some_and(|s| s.scheme.is_some()) {
+            unused_by_retarded.push("solver.scheme");
+        }
+    }
+    let baffle = raw.structure.as_ref().is_some_and(StructureSection::baffle);
+    let structure = raw.structure.map(|s| s.build(v)).transpose()?;
+    if fluid_model == FluidModel::Retarded && matches!(structure, Some(Structure::Rigid(_))) {
+        // A rigid plate's areal added mass (a required field of its section).
+        unused_by_retarded.push("structure.added_mass");
+    }
     Ok(Scenario {
         file: file.to_path_buf(),
+        unused_by_retarded,
         fluid,
         tnt: raw.load.as_ref().and_then(LoadSection::charge),
-        baffle: raw.structure.as_ref().is_some_and(StructureSection::baffle),
+        baffle,
         fluid_model,
         rigid_size_m,
         load: raw.load.map(|l| l.build(v)).transpose()?,
-        structure: raw.structure.map(|s| s.build(v)).transpose()?,
+        structure,
         solver: raw
             .solver
             .map(|s| parse_solver(v, s, fluid_model))

@@ -622,6 +622,16 @@ fn simulate_runs_the_exact_acoustics_of_the_baffled_rigid_plate() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{err}");
     assert!(err.contains("exact acoustics"), "{err}");
+    // Issue 23: the fields the exact acoustics does not use were ignored without a word.
+    for field in ["solver.scheme", "structure.added_mass"] {
+        assert!(
+            err.contains(&format!(
+                "warning: {}: {field} is not used with fluid.model = \"retarded\"",
+                p.display()
+            )),
+            "{field}: {err}"
+        );
+    }
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("t_s,w_m,v_m_per_s,a_m_per_s2,p_total_pa\n"));
     // The first row: at rest under the blocked pressure 2P0 = 150 MPa.

@@ -919,3 +919,21 @@ fn progress_is_shown_on_a_terminal_only() {
         "no progress bar on a terminal: {tty}"
     );
 }
+
+/// Issue 23: an error once echoed a 500 kB value verbatim.
+#[test]
+fn an_error_does_not_echo_a_huge_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let huge = "x".repeat(500_000);
+    let s = write(
+        dir.path(),
+        "huge.toml",
+        &example("steel_step.toml").replace("kind = \"step\"", &format!("kind = \"{huge}\"")),
+    );
+    let o = bin().arg("simulate").arg(&s).output().unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{}", &err[..err.len().min(2000)]);
+    assert!(err.len() < 10_000, "{} bytes of message", err.len());
+    assert!(err.contains("characters not shown"), "{err}");
+    assert!(err.contains("huge.toml"), "{err}");
+}
