@@ -32,6 +32,10 @@ pub struct Calibration {
 /// Pixels of digitization uncertainty in each direction (click and line-width error).
 pub const DIGITIZATION_PX: f64 = 2.0;
 
+/// Largest pixel of a calibration against the digitized curve's own size: a figure's curve
+/// spans tens of pixels at least, so one pixel is at most a tenth of it.
+const MAX_PIXEL_OF_CURVE: f64 = 0.1;
+
 /// A loaded, calibrated digitized curve in SI units, with its one-pixel sizes.
 #[derive(Debug, Clone)]
 pub struct DigitizedCurve {
@@ -187,9 +191,33 @@ pub fn load_digitized(dir: &Path, stem: &str) -> Result<Option<DigitizedCurve>, 
             message: "a digitized curve needs at least two points".into(),
         });
     }
+    let x_pixel_si = (cal.x_axis_max - cal.x_axis_min) / cal.plot_width_px * cal.x_unit_to_si;
+    let y_pixel_si = (cal.y_axis_max - cal.y_axis_min) / cal.plot_height_px * cal.y_unit_to_si;
+    // One pixel sets the digitization tolerance, so it must be small against the curve itself:
+    // an axis of ±1e11 mm over 50 px would let a curve 1000× off pass. The curve's own size is
+    // its span, or its largest magnitude for a nearly flat curve.
+    for (field, pixel, values) in [
+        ("y_axis_max", y_pixel_si, &y),
+        ("x_axis_max", x_pixel_si, &t),
+    ] {
+        let (lo, hi) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(*v), b.max(*v))
+            });
+        let size = (hi - lo).max(lo.abs().max(hi.abs()));
+        if pixel > MAX_PIXEL_OF_CURVE * size {
+            return Err(InputError::Malformed {
+                file: toml_path.clone(),
+                message: format!(
+                    "the calibration makes one pixel {pixel:.3e} (SI), more than {MAX_PIXEL_OF_CURVE} of the digitized curve's own size {size:.3e}: the axis range (x_axis_min … {field}) is not that of the plotted figure; check the axis values and units"
+                ),
+            });
+        }
+    }
     Ok(Some(DigitizedCurve {
         curve: Curve::new(t, y),
-        x_pixel_si: (cal.x_axis_max - cal.x_axis_min) / cal.plot_width_px * cal.x_unit_to_si,
-        y_pixel_si: (cal.y_axis_max - cal.y_axis_min) / cal.plot_height_px * cal.y_unit_to_si,
+        x_pixel_si,
+        y_pixel_si,
     }))
 }

@@ -306,10 +306,10 @@ fn parse_typed<L: LoadSection, S: StructureSection>(
     };
     // What the exact acoustics does not use, said once as a warning ([`Scenario::warnings`]).
     let mut unused_by_retarded = Vec::new();
-    if fluid_model == FluidModel::Retarded {
-        if raw.solver.as_ref().is_some_and(|s| s.scheme.is_some()) {
-            unused_by_retarded.push("solver.scheme");
-        }
+    if fluid_model == FluidModel::Retarded
+        && raw.solver.as_ref().is_some_and(|s| s.scheme.is_some())
+    {
+        unused_by_retarded.push("solver.scheme");
     }
     let baffle = raw.structure.as_ref().is_some_and(StructureSection::baffle);
     let structure = raw.structure.map(|s| s.build(v)).transpose()?;

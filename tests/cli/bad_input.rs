@@ -579,7 +579,16 @@ fn digitized_curves_with_absurd_values_or_calibrations_are_input_errors() {
     // Each of these once ran its checks with an infinite tolerance and reported PASS.
     let csv = "t_ms,w_center_mm\n0,0\n0.1,0.5\n0.2,0.6\n";
     let cal = "figure = \"Fig. 5(a)\"\ncurve = \"x\"\nx_column = \"t_ms\"\ny_column = \"w_center_mm\"\nx_unit_to_si = 1e-3\ny_unit_to_si = 1e-3\nimage_width_px = 800\nimage_height_px = 600\nx_axis_min = 0.0\nx_axis_max = 2.0\ny_axis_min = 0.0\ny_axis_max = 2.0\nplot_width_px = 700\nplot_height_px = 500\n";
-    let cases: [(&str, String, String, &[&str]); 5] = [
+    let cases: [(&str, String, String, &[&str]); 6] = [
+        // Issue 23: ±1e11 mm over 50 px once let a curve 1000× off pass.
+        (
+            "absurd calibration",
+            csv.into(),
+            cal.replace("y_axis_min = 0.0", "y_axis_min = -1e11")
+                .replace("y_axis_max = 2.0", "y_axis_max = 1e11")
+                .replace("plot_height_px = 500", "plot_height_px = 50"),
+            &["fig5a_lsdyna_no_cavitation.toml", "one pixel", "axis range"],
+        ),
         (
             "infinite axis",
             csv.into(),
