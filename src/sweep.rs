@@ -245,7 +245,7 @@ pub fn run(
         .iter()
         .flat_map(|&c| standoffs.iter().map(move |&r| (c, r)))
         .collect();
-    let per_point = point_work_mode_steps(inputs)?;
+    let per_point = point_work_mode_steps(inputs);
     let total = per_point * grid_points.len() as f64;
     if total > MAX_MODE_STEPS {
         return Err(SweepError::TooMuchWork {
@@ -285,15 +285,7 @@ pub fn run(
 /// exact scheme stepping from output to output, the coarse steps and one re-stepped interval
 /// (× the coupled system's dense factor). The grid's points differ only in the load, so this is
 /// the same at every point.
-fn point_work_mode_steps(inputs: &SweepInputs) -> Result<f64, SweepError> {
-    let wave = inputs.constants.wave(1.0, 10.0);
-    let system = ModalSystem::plate(
-        inputs.fluid,
-        wave,
-        inputs.plate,
-        inputs.modes_per_direction,
-        inputs.added_mass,
-    );
+fn point_work_mode_steps(inputs: &SweepInputs) -> f64 {
     let solver = &inputs.solver;
     let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s) as f64;
     let steps_taken = if crate::simulate::at_output_interval(solver) {
@@ -302,7 +294,12 @@ fn point_work_mode_steps(inputs: &SweepInputs) -> Result<f64, SweepError> {
     } else {
         steps
     };
-    Ok(steps_taken * crate::simulate::work_per_step(&system))
+    steps_taken
+        * crate::simulate::work_per_step_of(
+            inputs.modes_per_direction.pow(2) as usize,
+            inputs.added_mass.is_coupled(),
+            inputs.plate.rotary_inertia,
+        )
 }
 
 /// Header of `sweep.csv`.

@@ -310,34 +310,29 @@ impl Scenario {
             ),
             SetupFor::Run => return Ok(()),
         };
+        let too_many = |expected: String| InputError::Field {
+            file: self.file.clone(),
+            field: "structure.modes".into(),
+            value: modes_per_direction.to_string(),
+            expected,
+        };
         let bytes = crate::model::rayleigh::memory_estimate_bytes(&modes);
         if bytes > MAX_SETUP_BYTES {
-            return Err(InputError::Field {
-                file: self.file.clone(),
-                field: "structure.modes".into(),
-                value: modes_per_direction.to_string(),
-                expected: format!(
-                    "fewer modes: the exact added mass of {} modes needs a grid of {:.1e} bytes, more than the limit of {MAX_SETUP_BYTES:.0e}; lower structure.modes",
-                    modes.len(),
-                    bytes
-                ),
-            });
+            return Err(too_many(format!(
+                "fewer modes: the exact added mass of {} modes needs a grid of {bytes:.1e} bytes, more than the limit of {MAX_SETUP_BYTES:.0e}; lower structure.modes",
+                modes.len()
+            )));
         }
         if work > MAX_SETUP_WORK {
-            return Err(InputError::Field {
-                file: self.file.clone(),
-                field: "structure.modes".into(),
-                value: modes_per_direction.to_string(),
-                expected: format!(
-                    "fewer modes: {what} for {} modes would take about {work:.1e} multiply–adds before the first result, more than the limit of {MAX_SETUP_WORK:.0e} (about a minute and a half); lower structure.modes{}",
-                    modes.len(),
-                    if exact && purpose == SetupFor::Run {
-                        ", or use added_mass = \"greenspon\" or \"improved\" (closed forms)"
-                    } else {
-                        ""
-                    }
-                ),
-            });
+            return Err(too_many(format!(
+                "fewer modes: {what} for {} modes would take about {work:.1e} multiply–adds before the first result, more than the limit of {MAX_SETUP_WORK:.0e} (about a minute and a half); lower structure.modes{}",
+                modes.len(),
+                if exact && purpose == SetupFor::Run {
+                    ", or use added_mass = \"greenspon\" or \"improved\" (closed forms)"
+                } else {
+                    ""
+                }
+            )));
         }
         Ok(())
     }

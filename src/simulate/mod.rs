@@ -288,10 +288,21 @@ pub fn check_run(system: &ModalSystem, solver: &Solver) -> Result<u64, Simulatio
 /// fluid the dense product, whose work grows as the square of the states (3 per mode, 7 with the
 /// rotations).
 pub fn work_per_step(system: &ModalSystem) -> f64 {
-    match (&system.fluid_coupling, &system.rotary) {
-        (Some(_), None) => 9.0 * (system.modes.len() as f64).powi(2),
-        (Some(_), Some(_)) => 49.0 * (system.modes.len() as f64).powi(2),
-        (None, _) => system.modes.len() as f64,
+    work_per_step_of(
+        system.modes.len(),
+        system.fluid_coupling.is_some(),
+        system.rotary.is_some(),
+    )
+}
+
+/// [`work_per_step`] from the mode count and the system's kind alone, before it is built (its
+/// set-up, e.g. the exact added-mass matrix, can cost far more than counting).
+pub fn work_per_step_of(modes: usize, fluid_coupled: bool, rotary: bool) -> f64 {
+    let n = modes as f64;
+    match (fluid_coupled, rotary) {
+        (true, false) => 9.0 * n.powi(2),
+        (true, true) => 49.0 * n.powi(2),
+        (false, _) => n,
     }
 }
 
