@@ -1,5 +1,5 @@
-//! Command-line interface: `validate`, `list`, `run`, `modes`, `simulate`, `bench`. Part of the
-//! binary only: the library does the work and knows nothing of the command line.
+//! Command-line interface: `validate`, `list`, `run`, `modes`, `simulate`, `sweep`, `bench`. Part
+//! of the binary only: the library does the work and knows nothing of the command line.
 //!
 //! Every write to standard output is checked: a closed pipe (`| head`) ends the command quietly,
 //! any other write error (a full disk, `> /dev/full`) is an error with exit status 2.

@@ -8,12 +8,14 @@
 //!   file is replaced only if it is a previous output of the same command, checked when the run
 //!   begins and again as it is swapped out (one atomic exchange), so a file put there during the
 //!   run is never replaced.
-//! - [`owned_folder`]: output folders (`validate --out`, `bench --out`), marked as ours by a
-//!   manifest of the files we wrote; a non-empty folder without a marker is refused, and in a
-//!   marked folder only the listed files are replaced. `validate` swaps the whole report in with
-//!   one atomic exchange, so a kill at any moment leaves a complete old or new report.
+//! - [`owned_folder`]: output folders (`validate --out`, `bench --out`, `sweep --out`), marked
+//!   as ours by a manifest of the files we wrote; a non-empty folder without a marker is
+//!   refused, and in a marked folder only the listed files are replaced. Each command swaps its
+//!   whole set of files in with one atomic exchange, so a kill at any moment leaves a complete
+//!   old or new set.
 //! - [`interrupt`]: Ctrl-C and `kill` (SIGINT, SIGTERM) end long work cleanly, removing every
-//!   temporary file or folder of ours.
+//!   temporary file of ours; a phase that does not poll is ended by a watchdog within about a
+//!   second (a staging folder it leaves is cleaned by the next run).
 
 pub mod input;
 pub mod interrupt;

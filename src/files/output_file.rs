@@ -1,4 +1,4 @@
-//! One output file written safely (`simulate --out`, `bench --out`):
+//! One output file written safely (`simulate --out`):
 //!
 //! - only a regular file is written: a folder, FIFO, socket or device at the path is refused;
 //! - a symlink is followed: the file it points to is written and the link itself stays;
