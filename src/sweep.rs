@@ -269,7 +269,14 @@ pub fn run(
     let done = AtomicUsize::new(0);
     crate::parallel::map(grid_points.len(), threads, &|i| {
         let (c, r) = grid_points[i];
-        let result = point_with(inputs, exact.as_ref(), c, r).map_err(|source| SweepError::Point {
+        // After an interrupt the remaining points are not started (each would run up to its
+        // first poll).
+        let result = if crate::files::interrupt::requested() {
+            Err(SimulationError::Interrupted { t_s: 0.0 })
+        } else {
+            point_with(inputs, exact.as_ref(), c, r)
+        }
+        .map_err(|source| SweepError::Point {
             charge_mass_kg: c,
             standoff_m: r,
             source,
