@@ -297,7 +297,13 @@ fn time_exact_added_mass(paper: &Paper, repeats: usize) -> Vec<AddedMassTiming> 
     };
     let exact = modal_added_mass(&fluid, &plate.basis(), &modes);
     let matrix_s = median(&mut || {
-        std::hint::black_box(modal_added_mass(&fluid, &plate.basis(), &modes));
+        // Not `modal_added_mass`, which keeps the matrices it computed.
+        std::hint::black_box(crate::model::rayleigh::modal_added_mass_on(
+            &fluid,
+            &plate.basis(),
+            &modes,
+            crate::model::rayleigh::cells_for(&modes),
+        ));
     });
     let wet_s = median(&mut || {
         std::hint::black_box(wet_modes_with(&plate, &exact));

@@ -27,6 +27,7 @@
 
 use crate::model::basis::{Basis, Mode, Support};
 use crate::model::fluid::Fluid;
+use crate::model::recent::Recent;
 use nalgebra::DMatrix;
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
@@ -409,9 +410,21 @@ pub fn piston_added_mass_kg_per_m2(fluid: &Fluid, length_x_m: f64, length_y_m: f
 }
 
 /// The areal modal added mass of `modes` on the grid [`cells_for`] chooses.
+///
+/// It depends on the fluid, the plate's size and support and the modes only, and the last
+/// [`KEPT_MATRICES`] are kept for the process: the cases that share a plate size (Table 3's steel
+/// and CFRP plates of each a/h, `daa1_accuracy`'s two 0.1 m plates) compute it once.
 pub fn modal_added_mass(fluid: &Fluid, basis: &Basis, modes: &[Mode]) -> ModalAddedMass {
-    modal_added_mass_on(fluid, basis, modes, cells_for(modes))
+    type Key = (Fluid, Basis, Vec<Mode>);
+    static KEPT: Recent<Key, ModalAddedMass> = Recent::new(KEPT_MATRICES);
+    KEPT.get_or_compute((*fluid, *basis, modes.to_vec()), || {
+        modal_added_mass_on(fluid, basis, modes, cells_for(modes))
+    })
 }
+
+/// How many modal added-mass matrices [`modal_added_mass`] keeps (each N² values: 166 kB for
+/// the paper's 144 modes).
+pub const KEPT_MATRICES: usize = 8;
 
 #[cfg(test)]
 mod tests {

@@ -18,6 +18,7 @@
 //! added mass ([`crate::model::rayleigh::piston_added_mass_kg_per_m2`]).
 
 use crate::model::fluid::Fluid;
+use crate::model::memory_sum::{Convolution, MemorySum, Plan};
 use std::f64::consts::PI;
 
 /// Probability density \[1/m\] of the distance R between two independent uniform points of an
@@ -163,12 +164,15 @@ impl RetardedSystem {
         }
     }
 
-    /// Multiply–adds of `steps` steps: the convolution, N² per kernel point per step.
+    /// Estimated multiply–adds of `steps` steps of the memory sum
+    /// ([`crate::model::memory_sum`]).
     pub fn work(&self, steps: u64) -> u64 {
-        let n = self.probe.len() as u64;
-        steps
-            .saturating_mul(self.kernel.len() as u64)
-            .saturating_mul(n * n)
+        let plan = Plan::new(
+            self.probe.len(),
+            self.kernel.len() - 1,
+            Convolution::Blocked,
+        );
+        (plan.work_per_step * steps as f64).min(u64::MAX as f64) as u64
     }
 
     /// The response at the output point over `steps` steps of the kernel's Δt. Newmark's
@@ -197,6 +201,19 @@ impl RetardedSystem {
         cavitation: bool,
         progress: &dyn Fn(usize),
     ) -> Vec<RetardedSample> {
+        self.response_using(wave, steps, cavitation, Convolution::Blocked, progress)
+    }
+
+    /// [`RetardedSystem::response_with`] with the memory sum evaluated by `convolution` (the
+    /// direct sum is the reference the blocked FFT sum is tested against).
+    pub fn response_using(
+        &self,
+        wave: &crate::model::incident::IncidentWave,
+        steps: usize,
+        cavitation: bool,
+        convolution: Convolution,
+        progress: &dyn Fn(usize),
+    ) -> Vec<RetardedSample> {
         assert!(
             !cavitation || self.probe.len() == 1,
             "cavitation is modelled for the one-mode rigid plate only"
@@ -205,11 +222,9 @@ impl RetardedSystem {
         let nn = n * n;
         let h = self.kernel.time_step_s;
         let ms = self.areal_mass_kg_per_m2;
-        let len = self.kernel.len();
-        let last = len - 1;
+        let last = self.kernel.len() - 1;
         let w0: Vec<f64> = (0..n).map(|i| self.kernel.weights[i * n + i]).collect();
-        // ring[slot(s)·N + j] = q̈_j at step s, for the last `len` steps.
-        let mut ring = vec![0.0; len * n];
+        let mut memory = MemorySum::new(&self.kernel.weights, n, convolution);
         let mut q = vec![0.0; n];
         let mut v = vec![0.0; n];
         let mut a = vec![0.0; n];
@@ -221,7 +236,11 @@ impl RetardedSystem {
         for (ai, c) in a.iter_mut().zip(&self.load_coefficient) {
             *ai = c * p0 / ms;
         }
-        ring[..n].copy_from_slice(&a);
+        // The lag k = step term at τ = t sits on q̈(0⁺), and the trapezoid over [0, t] halves
+        // it: the memory holds ½q̈(0⁺), and at step J, where the kernel's own end weight is
+        // halved already, the other half is added back.
+        let a_start = a.clone();
+        memory.push(&a.iter().map(|x| 0.5 * x).collect::<Vec<_>>());
         let at_probe = |x: &[f64]| -> f64 { self.probe.iter().zip(x).map(|(p, x)| p * x).sum() };
         out.push(RetardedSample {
             t_s: 0.0,
@@ -234,20 +253,13 @@ impl RetardedSystem {
         for step in 1..=steps {
             let t = step as f64 * h;
             // The history part of the convolution: k = 1 ..= min(step, J), q̈(t − τ_k), zero
-            // before t = 0. The k = step term at τ = t sits on q̈(0⁺); the trapezoid halves the
-            // end weights (the kernel's own end, k = J, is halved already).
-            history.fill(0.0);
-            for k in 1..=step.min(last) {
-                let scale = if k == step && k < last { 0.5 } else { 1.0 };
-                let wk = &self.kernel.weights[k * nn..(k + 1) * nn];
-                let slot = (step - k) % len;
-                let past = &ring[slot * n..(slot + 1) * n];
-                for (j, &aj) in past.iter().enumerate() {
-                    // scale is 1 or ½, so scale·q̈ is exact and the sum is the same as with
-                    // the weight scaled; 𝓗 is symmetric: column j is row j.
-                    let scaled = scale * aj;
+            // before t = 0.
+            memory.history(&mut history);
+            if step == last {
+                let wk = &self.kernel.weights[last * nn..(last + 1) * nn];
+                for (j, &aj) in a_start.iter().enumerate() {
                     for (hist, wij) in history.iter_mut().zip(&wk[j * n..(j + 1) * n]) {
-                        *hist += wij * scaled;
+                        *hist += 0.5 * wij * aj;
                     }
                 }
             }
@@ -272,8 +284,7 @@ impl RetardedSystem {
                 v[i] += 0.5 * h * (a[i] + a_new);
                 a[i] = a_new;
             }
-            let slot = step % len;
-            ring[slot * n..(slot + 1) * n].copy_from_slice(&a);
+            memory.push(&a);
             if step % 1024 == 0 {
                 progress(step);
             }

@@ -22,6 +22,7 @@
 use crate::model::basis::{Basis, Mode, Support};
 use crate::model::fluid::Fluid;
 use crate::model::quadrature::{Reference, composite};
+use crate::model::recent::Recent;
 use crate::model::retarded::{DiscreteKernel, RetardedSystem};
 use nalgebra::DMatrix;
 use std::collections::HashMap;
@@ -191,6 +192,21 @@ impl ModalKernels {
     }
 }
 
+/// How many discrete kernels [`discrete_kernel`] keeps (N²·J values each: 0.6 MB for 9 modes
+/// of a 0.1 m plate at 0.1 µs).
+pub const KEPT_KERNELS: usize = 8;
+
+/// [`ModalKernels::discrete`] of `modes` on `basis`, kept for the process: the kernels depend on
+/// the fluid, the plate's size and the modes only (`daa1_accuracy`'s steel and CFRP plates are
+/// the same 0.1 m square).
+pub fn discrete_kernel(fluid: &Fluid, basis: &Basis, modes: &[Mode], dt_s: f64) -> DiscreteKernel {
+    type Key = (Fluid, Basis, Vec<Mode>, u64);
+    static KEPT: Recent<Key, DiscreteKernel> = Recent::new(KEPT_KERNELS);
+    KEPT.get_or_compute((*fluid, *basis, modes.to_vec(), dt_s.to_bits()), || {
+        ModalKernels::new(basis, modes).discrete(fluid, dt_s)
+    })
+}
+
 /// The baffled plate under exact acoustics with its modes `modes` (from rest, blocked pressure
 /// 2Pi, output at the plate centre), on the kernels' grid of step `dt_s`. The Appendix A plate
 /// (rotations condensed out): rotatory inertia is not carried here.
@@ -213,7 +229,7 @@ pub fn baffled_plate_system(
             .map(|&m| basis.uniform_load_coefficient(m))
             .collect(),
         probe: modes.iter().map(|&m| basis.shape(m, xc, yc)).collect(),
-        kernel: ModalKernels::new(&basis, modes).discrete(fluid, dt_s),
+        kernel: discrete_kernel(fluid, &basis, modes, dt_s),
     }
 }
 

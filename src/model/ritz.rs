@@ -16,7 +16,7 @@
 
 use crate::model::basis::Mode;
 use crate::model::laminate::SectionStiffness;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// The two 1-D factors of the series.
@@ -67,11 +67,8 @@ struct Term {
 pub struct RitzPlate {
     /// (m, n) of each w term, in order.
     pub modes: Vec<Mode>,
-    /// The condensed stiffness \[N·m⁻¹\] over the W coefficients (ab/4 times the areal one).
-    condensed: DMatrix<f64>,
-    areal_mass_kg_per_m2: f64,
-    length_x_m: f64,
-    length_y_m: f64,
+    /// The in-air modes, sorted by frequency (one eigen-decomposition, at construction).
+    in_air: Vec<RitzMode>,
 }
 
 /// One Ritz wet-free (in-air) mode.
@@ -178,44 +175,47 @@ impl RitzPlate {
         let kww = k.view((0, 0), (count, count)).into_owned();
         let kwr = k.view((0, count), (count, rotations)).into_owned();
         let krr = k.view((count, count), (rotations, rotations)).into_owned();
+        // K_wr K_rr⁻¹ K_rw = YᵀY with L Y = K_rw (K_rr = L Lᵀ): one triangular solve and a
+        // product.
         let condensed = match krr.cholesky() {
-            Some(ch) => &kww - &kwr * ch.solve(&kwr.transpose()),
+            Some(ch) => {
+                let y = ch
+                    .l()
+                    .solve_lower_triangular(&kwr.transpose())
+                    .expect("a Cholesky factor has a non-zero diagonal");
+                &kww - y.transpose() * &y
+            }
             None => DMatrix::from_element(count, count, f64::NAN),
         };
-        RitzPlate {
-            modes,
-            condensed: (&condensed + condensed.transpose()) * 0.5,
-            areal_mass_kg_per_m2,
-            length_x_m,
-            length_y_m,
-        }
-    }
-
-    /// The in-air modes, sorted by frequency.
-    pub fn modes_in_air(&self) -> Vec<RitzMode> {
-        let mass = self.areal_mass_kg_per_m2 * self.length_x_m * self.length_y_m / 4.0;
-        let eig = self.condensed.clone().symmetric_eigen();
-        let mut out: Vec<RitzMode> = (0..self.modes.len())
+        let condensed = (&condensed + condensed.transpose()) * 0.5;
+        let mass = areal_mass_kg_per_m2 * length_x_m * length_y_m / 4.0;
+        let eig = condensed.symmetric_eigen();
+        let mut in_air: Vec<RitzMode> = (0..modes.len())
             .map(|j| {
-                let v: DVector<f64> = eig.eigenvectors.column(j).into_owned();
+                let v = eig.eigenvectors.column(j);
                 let total: f64 = v.iter().map(|x| x * x).sum();
                 let (best, share) = v.iter().enumerate().fold((0, 0.0), |acc, (k, x)| {
                     if x * x > acc.1 { (k, x * x) } else { acc }
                 });
                 RitzMode {
                     frequency_hz: (eig.eigenvalues[j] / mass).max(0.0).sqrt() / (2.0 * PI),
-                    dominant: self.modes[best],
+                    dominant: modes[best],
                     participation: share / total,
                 }
             })
             .collect();
-        out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        out
+        in_air.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+        RitzPlate { modes, in_air }
+    }
+
+    /// The in-air modes, sorted by frequency.
+    pub fn modes_in_air(&self) -> &[RitzMode] {
+        &self.in_air
     }
 
     /// The lowest mode dominated by `mode`, if any.
     pub fn mode_dominated_by(&self, mode: Mode) -> Option<RitzMode> {
-        self.modes_in_air().into_iter().find(|r| r.dominant == mode)
+        self.in_air.iter().find(|r| r.dominant == mode).cloned()
     }
 }
 

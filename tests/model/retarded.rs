@@ -200,6 +200,76 @@ mod plate {
         assert!((1.8..2.3).contains(&order), "observed order {order}");
     }
 
+    /// The blocked FFT memory sum (`src/model/memory_sum.rs`, the default) against the direct
+    /// sum on the steel plate's 9 modes, over many blocks and past the kernel's length: they
+    /// agree to rounding. Bound: 1e-10 of the peak (the FFT's error is a few ε·log₂L; a wrong
+    /// lag, block boundary or mode pairing moves the response by 1e-3 or more).
+    #[test]
+    fn the_blocked_memory_sum_equals_the_direct_sum() {
+        use undex_daa::model::memory_sum::{Convolution, Plan};
+        let fluid = Fluid::SEA_WATER;
+        let plate = Paper::bundled().unwrap().steel_plate(paper::THICK_SIDE_M);
+        let wave = paper::steel_step_wave();
+        for per_direction in [2, 3] {
+            let sys = baffled_plate_system(&fluid, &plate, &odd_modes(per_direction), 2e-7);
+            let plan = Plan::new(sys.probe.len(), sys.kernel.len() - 1, Convolution::Blocked);
+            let (block, size) = plan
+                .block
+                .expect("the plate's kernel is long enough to block");
+            let steps = 3 * sys.kernel.len() + 7;
+            assert!(
+                steps > 4 * block,
+                "several blocks: {steps} steps, B = {block}"
+            );
+            let run = |c| sys.response_using(&wave, steps, false, c, &|_| {});
+            let (direct, blocked) = (run(Convolution::Direct), run(Convolution::Blocked));
+            let scale = peak(&direct).0;
+            let gap = direct
+                .iter()
+                .zip(&blocked)
+                .map(|(d, b)| {
+                    (d.w_m - b.w_m)
+                        .abs()
+                        .max((d.p_total_pa - b.p_total_pa).abs() / 1e12)
+                })
+                .fold(0.0, f64::max)
+                / scale;
+            eprintln!(
+                "{} modes, J = {}, B = {block}, L = {size}: blocked − direct = {gap:.2e} of the peak",
+                sys.probe.len(),
+                sys.kernel.len() - 1
+            );
+            assert!(
+                gap < 1e-10,
+                "blocked memory sum off the direct sum by {gap:e} of the peak"
+            );
+        }
+        // The rigid plate, with its cavitation cut-off.
+        let rigid = super::plate();
+        let sys = undex_daa::model::retarded::RetardedSystem::rigid(
+            &paper::RIGID_PLATE_WATER,
+            rigid.areal_mass_kg_per_m2,
+            rigid.areal_stiffness_n_per_m3,
+            paper::RIGID_PLATE_SIDE_M,
+            paper::RIGID_PLATE_SIDE_M,
+            1e-7,
+        );
+        let wave = paper::rigid_plate_wave();
+        let run = |c| sys.response_using(&wave, 20_000, true, c, &|_| {});
+        let (direct, blocked) = (run(Convolution::Direct), run(Convolution::Blocked));
+        let scale = peak(&direct).0;
+        for (d, b) in direct.iter().zip(&blocked) {
+            assert_eq!(d.cavitating, b.cavitating, "t = {}", d.t_s);
+            assert!(
+                (d.w_m - b.w_m).abs() < 1e-10 * scale,
+                "t = {}: {} vs {}",
+                d.t_s,
+                d.w_m,
+                b.w_m
+            );
+        }
+    }
+
     /// Under a step load the late-time centre deflection is the static one of the same modes
     /// under the blocked pressure, Σ φ_i·2c_i·P0/K_i (the radiation damps the rest).
     #[test]
