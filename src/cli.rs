@@ -49,6 +49,10 @@ pub enum Command {
         /// Reference folder (default: ./reference, else the bundled one).
         #[arg(long)]
         reference: Option<PathBuf>,
+        /// Run only this case, as `list` names it (repeatable; default: every case). The
+        /// report then holds only these cases.
+        #[arg(long = "case", value_name = "NAME")]
+        cases: Vec<String>,
     },
     /// List the cases (with --checks: run them and list their checks).
     List {
@@ -304,8 +308,10 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Validate {
             out: dir,
             reference,
+            cases,
         } => {
-            let outputs = harness::run_all(&store(reference))?;
+            owned_folder::check_folder(&dir, owned_folder::REPORT_MARKER)?;
+            let outputs = harness::run_named(&store(reference), &cases)?;
             let written = owned_folder::write_report(&dir, &report::render(&outputs))?;
             print_warnings(&written.warnings);
             for o in &outputs {
@@ -372,6 +378,9 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
             out: dir,
             repeats,
         } => {
+            if let Some(dir) = &dir {
+                owned_folder::check_folder(dir, owned_folder::BENCH_MARKER)?;
+            }
             let bar = progress_bar(undex_daa::bench::MEASUREMENTS as u64, "bench");
             let paper = undex_daa::paper::Paper::bundled()?;
             let results =
@@ -690,6 +699,7 @@ fn sweep_command(scenario: &std::path::Path, dir: &std::path::Path) -> anyhow::R
     let (inputs, grid) = s.sweep_inputs()?;
     s.check_setup_work(SetupFor::Run)?;
     print_warnings(&s.warnings());
+    owned_folder::check_folder(dir, owned_folder::SWEEP_MARKER)?;
     let (charges, standoffs) = (grid.charge_mass_kg.values(), grid.standoff_m.values());
     let total = charges.len() * standoffs.len();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());

@@ -60,6 +60,20 @@ pub mod sweep;
 #[cfg(test)]
 mod test_rng;
 
+// The gate's in-process tests live in `tests/` (the paper cases with their golden snapshots,
+// the model and schemes against exact solutions) but build into this crate's unit-test binary:
+// cargo stops at the first test binary that fails, so after a model change one plain
+// `cargo test` shows every unit-test failure, every moved snapshot and every failing check
+// together. They name the crate `undex_daa`, as an outside user does.
+#[cfg(test)]
+extern crate self as undex_daa;
+#[cfg(test)]
+#[path = "../tests/cases/main.rs"]
+mod cases;
+#[cfg(test)]
+#[path = "../tests/model/main.rs"]
+mod model_tests;
+
 /// Assert `|actual/expected − 1| < rel`; a failure prints both expressions, their values and
 /// the relative error (every assertion of the test suite shows what it compared).
 #[macro_export]

@@ -176,13 +176,12 @@ pub fn point(
 
 /// [`point`] with the plate's exact added mass already computed (`exact`, for the `rayleigh`
 /// models; the same matrix [`ModalSystem::plate`] computes).
-fn point_with(
+/// The modal system of one point: the scenario's plate under `wave`.
+fn point_system(
     inputs: &SweepInputs,
     exact: Option<&crate::model::rayleigh::ModalAddedMass>,
-    charge_mass_kg: f64,
-    standoff_m: f64,
-) -> Result<SweepPoint, SimulationError> {
-    let wave = inputs.constants.wave(charge_mass_kg, standoff_m);
+    wave: crate::model::incident::IncidentWave,
+) -> ModalSystem {
     let system = match exact {
         Some(exact) => ModalSystem::plate_with_exact_added_mass(
             inputs.fluid,
@@ -199,11 +198,62 @@ fn point_with(
             inputs.added_mass,
         ),
     };
-    let system = if inputs.baffle {
+    if inputs.baffle {
         system.baffled()
     } else {
         system
-    };
+    }
+}
+
+/// Output intervals per in-air fundamental period with which an exact-scheme sweep steps
+/// ([`with_fastest_stepping`]): the scheme re-steps at Δt every interval in which the centre
+/// deflection may turn, so the peak is that of the Δt grid while w turns at most once per
+/// interval (the higher modes' ripple can hide a turn in a longer one). Measured on the CFRP
+/// example (`tests/model/sweep.rs`, against `simulate` at every step): 32 per period missed a
+/// far-standoff peak by 4e-4, 64 and 128 find every peak to 1e-12. The in-air fundamental is
+/// faster than the wet one, so this is 64 or more per wet period.
+pub const INTERVALS_PER_PERIOD: f64 = 64.0;
+
+/// `inputs` with the fastest stepping that gives the same peaks: `sweep` writes no time series,
+/// so its stepping need not follow `output_every`. The exact scheme without cavitation steps
+/// from output to output and refines the peak on the Δt grid (`simulate`'s output interval), at
+/// [`INTERVALS_PER_PERIOD`] intervals per in-air fundamental period whatever the scenario's
+/// `output_every`; NSFD and RK4 take their peak over the outputs, so the scenario already sets
+/// them to output at every step.
+pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
+    let solver = &inputs.solver;
+    if solver.scheme != crate::schemes::Scheme::Exact || solver.cavitation {
+        return inputs.clone();
+    }
+    // In air, ω² = K_mn/ms (Eq. (18)); the slowest of the scenario's modes.
+    let slowest = crate::model::basis::odd_modes(inputs.modes_per_direction)
+        .iter()
+        .map(|&m| {
+            (inputs.plate.modal_stiffness_n_per_m3(m) / inputs.plate.areal_mass_kg_per_m2()).sqrt()
+        })
+        .fold(f64::INFINITY, f64::min);
+    let period_s = 2.0 * std::f64::consts::PI / slowest;
+    let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s).max(1);
+    let every = (period_s / INTERVALS_PER_PERIOD / solver.time_step_s).floor();
+    let every = if every.is_finite() { every as u64 } else { 1 }.clamp(1, steps);
+    SweepInputs {
+        solver: Solver {
+            output_every: every,
+            exact_output_interval: true,
+            ..*solver
+        },
+        ..inputs.clone()
+    }
+}
+
+fn point_with(
+    inputs: &SweepInputs,
+    exact: Option<&crate::model::rayleigh::ModalAddedMass>,
+    charge_mass_kg: f64,
+    standoff_m: f64,
+) -> Result<SweepPoint, SimulationError> {
+    let wave = inputs.constants.wave(charge_mass_kg, standoff_m);
+    let system = point_system(inputs, exact, wave);
     let summary = crate::simulate::run(
         &system,
         &inputs.solver,
@@ -245,7 +295,20 @@ pub fn run(
         .iter()
         .flat_map(|&c| standoffs.iter().map(move |&r| (c, r)))
         .collect();
-    let per_point = point_work_mode_steps(inputs);
+    // The exact added mass depends on the plate alone: computed once, not at every point.
+    let exact_added_mass = || {
+        crate::model::rayleigh::modal_added_mass(
+            &inputs.fluid,
+            &inputs.plate.basis(),
+            &crate::model::basis::odd_modes(inputs.modes_per_direction),
+        )
+    };
+    let needs_exact = matches!(
+        inputs.added_mass,
+        AddedMassModel::Rayleigh | AddedMassModel::RayleighCoupled
+    );
+    let stepping = with_fastest_stepping(inputs);
+    let per_point = point_work_mode_steps(&stepping);
     let total = per_point * grid_points.len() as f64;
     if total > MAX_MODE_STEPS {
         return Err(SweepError::TooMuchWork {
@@ -254,20 +317,11 @@ pub fn run(
             total,
         });
     }
-    // The exact added mass depends on the plate alone: computed once, not at every point.
-    let exact = matches!(
-        inputs.added_mass,
-        AddedMassModel::Rayleigh | AddedMassModel::RayleighCoupled
-    )
-    .then(|| {
-        crate::model::rayleigh::modal_added_mass(
-            &inputs.fluid,
-            &inputs.plate.basis(),
-            &crate::model::basis::odd_modes(inputs.modes_per_direction),
-        )
-    });
+    let exact = needs_exact.then(exact_added_mass);
+    let inputs = &stepping;
     let done = AtomicUsize::new(0);
-    crate::parallel::map(grid_points.len(), threads, &|i| {
+    // After a point fails no further point is started.
+    crate::parallel::try_map(grid_points.len(), threads, &|i| {
         let (c, r) = grid_points[i];
         // After an interrupt the remaining points are not started (each would run up to its
         // first poll).
@@ -284,8 +338,6 @@ pub fn run(
         progress(done.fetch_add(1, Ordering::Relaxed) + 1);
         result
     })
-    .into_iter()
-    .collect()
 }
 
 /// The work of one point in mode-steps, as its run will take it: every step × mode, or with the

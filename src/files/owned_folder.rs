@@ -427,6 +427,13 @@ pub struct Written {
     pub warnings: Vec<String>,
 }
 
+/// Check, before a command spends its run, that [`write_folder`] may write `dir` as it stands:
+/// the refusals of an unusable path (a file there or above it, a folder of somebody else's)
+/// come at once instead of after the run. [`write_folder`] checks again when it writes.
+pub fn check_folder(dir: &Path, marker: &'static str) -> Result<(), OutputError> {
+    inspect(dir, marker).map(|_| ())
+}
+
 /// Replace the report in `dir` by `files` (relative paths) as one atomic step (module doc).
 pub fn write_report(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<Written, OutputError> {
     write_folder(dir, REPORT_MARKER, "validate", files)

@@ -74,11 +74,25 @@ pub fn find(name: &str) -> Result<Case, HarnessError> {
 /// Run every registered case, in parallel on the available cores (no case measures time).
 /// Outputs are in registry order whatever the scheduling.
 pub fn run_all(store: &ReferenceStore) -> Result<Vec<CaseOutput>, HarnessError> {
-    let registry = registry();
+    run_named(store, &[])
+}
+
+/// Run the cases named in `names` (every case when empty), as [`run_all`]; outputs in registry
+/// order. An unknown name is an error before anything runs.
+pub fn run_named(
+    store: &ReferenceStore,
+    names: &[String],
+) -> Result<Vec<CaseOutput>, HarnessError> {
+    for name in names {
+        find(name)?;
+    }
+    let registry: Vec<Case> = registry()
+        .into_iter()
+        .filter(|c| names.is_empty() || names.iter().any(|n| n == c.name))
+        .collect();
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(registry.len());
-    crate::parallel::map(registry.len(), threads, &|i| (registry[i].run)(store))
-        .into_iter()
-        .collect()
+    // After a case fails (a malformed reference file) no further case is started.
+    crate::parallel::try_map(registry.len(), threads, &|i| (registry[i].run)(store))
 }

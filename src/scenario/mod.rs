@@ -470,7 +470,8 @@ impl Scenario {
         };
         // `sweep` writes no time series, so its peaks need not follow output_every: NSFD and
         // RK4 take theirs over the output samples, so they output at every step here (the
-        // peak over the Δt grid); the exact scheme finds that peak at any output interval.
+        // peak over the Δt grid); the exact scheme finds that peak at any output interval, and
+        // `sweep::run` picks its fastest one (`sweep::with_fastest_stepping`).
         let solver = if solver.scheme == crate::schemes::Scheme::Exact {
             solver
         } else {

@@ -26,7 +26,7 @@ plot_height_px = 650
 
 /// A temporary reference store with a digitized Fig. 5(a) curve: ours scaled by `scale` in w.
 fn store_with_curve(scale: f64) -> (tempfile::TempDir, ReferenceStore) {
-    let (dir, root) = crate::support::reference_copy();
+    let (dir, root) = super::support::reference_copy();
     let bundled = ReferenceStore::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference"));
     let out = (harness::find("cfrp_exponential").unwrap().run)(&bundled).unwrap();
     let fig = out
@@ -154,7 +154,7 @@ fn non_monotonic_time_is_an_error_naming_line_and_value() {
 fn digitized_sweep_points_are_checked_point_by_point() {
     // Fig. 8(a): the thin-plate sweep. Synthetic points: w_max/h of our own linear sweep,
     // 0.2 per 20 kPa (ours is ≈ 0.1 per 10 kPa), written by the test; then one point 40 % off.
-    let (_dir, root) = crate::support::reference_copy();
+    let (_dir, root) = super::support::reference_copy();
     let cal = CALIBRATION
         .replace("t_ms", "p0_kpa")
         .replace("w_center_mm", "w_over_h")

@@ -42,7 +42,11 @@ pub fn png_folder() -> PathBuf {
 
 #[test]
 fn every_figure_renders_to_png_with_ink_and_data() {
-    let outputs = undex_daa::harness::run_all(&crate::support::bundled_store()).unwrap();
+    // The cases' own tests share these runs (`support::run_case`).
+    let outputs: Vec<_> = undex_daa::harness::registry()
+        .iter()
+        .map(|c| super::support::run_case(c.name))
+        .collect();
     let dir = png_folder();
     let mut rendered = 0;
     for o in &outputs {

@@ -13,7 +13,7 @@ use undex_daa::harness::compare::{Expected, Status};
 /// A time-domain case: snapshot and checks, and it has its checks and its figure.
 fn time_domain_case(name: &str) {
     let out = run_case(name);
-    assert_case_and_snapshot(&out);
+    assert_case_and_snapshot(out);
     assert!(!out.checks.is_empty(), "{name} has checks");
     assert!(
         !out.figures.is_empty(),
@@ -53,13 +53,13 @@ fn psi_sweep() {
 
 #[test]
 fn timing() {
-    assert_case_and_snapshot(&run_case("timing"));
+    assert_case_and_snapshot(run_case("timing"));
 }
 
 #[test]
 fn daa1_accuracy() {
     let out = run_case("daa1_accuracy");
-    assert_case_and_snapshot(&out);
+    assert_case_and_snapshot(out);
     // The rigid plate's 5 (with its cavitation cut-off), the 0.1 m plates' kernel limits (2),
     // and 3 for each of the steel and CFRP plates.
     assert_eq!(out.checks.len(), 13);
@@ -69,7 +69,7 @@ fn daa1_accuracy() {
 #[test]
 fn literature() {
     let out = run_case("literature");
-    assert_case_and_snapshot(&out);
+    assert_case_and_snapshot(out);
     // 4 FV52 modes + their accuracy, 8 thin-plate modes × (classical, FSDT), 4 Mindlin plates,
     // 6 Whitney & Pagano, 4 Reddy & Chao, 5 × 4 Leissa.
     assert_eq!(out.checks.len(), 4 + 1 + 8 * 2 + 4 + 6 + 4 + 20);
@@ -118,7 +118,7 @@ fn literature() {
 #[test]
 fn table3() {
     let out = run_case("table3");
-    assert_case_and_snapshot(&out);
+    assert_case_and_snapshot(out);
     // 16 rows × (3 reproduced + 3 validated + 3 recomputed discrepancies + 2 exact added
     // mass validated + 2 exact ratios) + 4 interpretations + 3 prose claims + 2 claims measured
     // against the exact added mass + the convergence of the Ritz comparison.
@@ -151,7 +151,7 @@ fn table3_reproduced_columns_all_pass() {
 #[test]
 fn table4() {
     let out = run_case("table4");
-    assert_case_and_snapshot(&out);
+    assert_case_and_snapshot(out);
     assert_eq!(out.checks.len(), 1 + 6 * 9);
 }
 

@@ -518,9 +518,12 @@ fn sweep_needs_a_grid_a_tnt_load_and_a_plate() {
             SWEEP
                 .replace("points = 3 }", "points = 200 }")
                 .replace("points = 4,", "points = 200,")
-                .replace("output_every = 50", "output_every = 1")
-                .replace("time_step = 1e-7", "time_step = 1e-8")
-                .replace("duration = 1e-3", "duration = 1e-2"),
+                // (The exact scheme steps 64 intervals per fundamental period whatever
+                // output_every, so the work is in the duration: 1e10 steps of 1 ns per point;
+                // output_every keeps `simulate`'s row limit.)
+                .replace("output_every = 50", "output_every = 1000")
+                .replace("time_step = 1e-7", "time_step = 1e-9")
+                .replace("duration = 1e-3", "duration = 10.0"),
             "mode-steps (40000 points",
         ),
     ];

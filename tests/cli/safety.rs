@@ -13,9 +13,14 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).to_string()
 }
 
+/// The case these tests validate: the folder rules do not depend on which cases ran, and the
+/// lightest case with checks and a figure keeps each run short (`commands::validate_is_deterministic`
+/// and CI's drift check run every case).
+const LIGHT_CASE: &str = "rigid_plate";
+
 fn validate(out: &Path) -> Output {
     bin()
-        .arg("validate")
+        .args(["validate", "--case", LIGHT_CASE])
         .arg("--out")
         .arg(out)
         .output()
@@ -205,7 +210,7 @@ fn validate_in_a_report_folder_replaces_only_its_own_files() {
 fn kill_validate_at(report: &Path, point: &str) {
     use std::io::{BufRead, BufReader};
     let mut child = bin()
-        .arg("validate")
+        .args(["validate", "--case", LIGHT_CASE])
         .arg("--out")
         .arg(report)
         .env("UNDEX_DAA_TEST_PAUSE_AT", point)
@@ -736,13 +741,18 @@ duration = 5e-3
             .nth(1)
             .and_then(|r| r.split(' ').next())
             .unwrap_or_else(|| panic!("no advice in {err}"));
+        // The stability check does not depend on the duration; 10 µs keeps the accepted run
+        // short (RK4's advice is below a nanosecond: the fluid's decay rate of the highest
+        // Greenspon mode is stiff).
         let s = write(
             dir.path(),
             "alu_advice.toml",
-            &text.replace(
-                &format!("time_step = {time_step}"),
-                &format!("time_step = {advice}"),
-            ),
+            &text
+                .replace(
+                    &format!("time_step = {time_step}"),
+                    &format!("time_step = {advice}"),
+                )
+                .replace("duration = 5e-3", "duration = 1e-5"),
         );
         let o = bin().arg("simulate").arg(&s).output().unwrap();
         assert_eq!(

@@ -44,9 +44,28 @@ fn every_point_is_what_simulate_gives_and_deflection_falls_with_standoff() {
         let one = Scenario::parse(std::path::Path::new("point.toml"), &text).unwrap();
         let (wave, structure, solver) = one.simulation().unwrap();
         let system = undex_daa::model::daa1::ModalSystem::of_structure(one.fluid, wave, structure);
-        let summary = run(&system, &solver, &[], RunControl::default(), |_, _| Ok(())).unwrap();
-        assert_eq!(p.w_max_m, summary.peak_abs_deflection_m, "point {k}");
-        assert_eq!(p.t_max_s, summary.peak_time_s, "point {k}");
+        // simulate as the scenario runs it (output every 100 steps, the peak refined on the Δt
+        // grid) and at every step (the Δt-grid peak by definition). The sweep steps its own
+        // output interval (`sweep::with_fastest_stepping`), so its propagator e^{M·kΔt} differs
+        // from these in rounding only: the peak agrees to 1e-12 and falls on the same step.
+        for every in [solver.output_every, 1] {
+            let solver = undex_daa::simulate::Solver {
+                output_every: every,
+                ..solver
+            };
+            let summary = run(&system, &solver, &[], RunControl::default(), |_, _| Ok(())).unwrap();
+            let gap = (p.w_max_m / summary.peak_abs_deflection_m - 1.0).abs();
+            assert!(
+                gap < 1e-12,
+                "point {k}, simulate at output_every = {every}: w_max {} vs {} (relative {gap:e})",
+                p.w_max_m,
+                summary.peak_abs_deflection_m
+            );
+            assert_eq!(
+                p.t_max_s, summary.peak_time_s,
+                "point {k}, output_every = {every}"
+            );
+        }
         assert_eq!(p.standoff_m, standoffs[k % standoffs.len()]);
     }
     for row in points.chunks(standoffs.len()) {
@@ -59,6 +78,16 @@ fn every_point_is_what_simulate_gives_and_deflection_falls_with_standoff() {
     }
     // One thread or two: the same map.
     assert_eq!(sweep::run(&inputs, &grid, 1, &|_| {}).unwrap(), points);
+    // The scenario's output_every does not change a sweep (it writes no time series and takes
+    // its fastest exact stepping): output at every step gives the same map.
+    let every_step = undex_daa::sweep::SweepInputs {
+        solver: undex_daa::simulate::Solver {
+            output_every: 1,
+            ..inputs.solver
+        },
+        ..inputs.clone()
+    };
+    assert_eq!(sweep::run(&every_step, &grid, 2, &|_| {}).unwrap(), points);
 }
 
 #[test]

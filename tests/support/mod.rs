@@ -11,13 +11,27 @@ pub fn bundled_store() -> ReferenceStore {
     ReferenceStore::new(concat!(env!("CARGO_MANIFEST_DIR"), "/reference"))
 }
 
-pub fn run_case(name: &str) -> CaseOutput {
-    let case = harness::find(name).expect("registered case");
-    (case.run)(&ReferenceStore::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/reference"
-    )))
-    .expect("case runs")
+/// The output of the registered case `name` on the bundled reference data, run once per test
+/// binary: the case's own test, its extra assertions and the figure test share it (a second
+/// caller waits for the first run instead of repeating it).
+pub fn run_case(name: &str) -> &'static CaseOutput {
+    static RUNS: std::sync::OnceLock<Vec<(&'static str, std::sync::OnceLock<CaseOutput>)>> =
+        std::sync::OnceLock::new();
+    let runs = RUNS.get_or_init(|| {
+        harness::registry()
+            .iter()
+            .map(|c| (c.name, std::sync::OnceLock::new()))
+            .collect()
+    });
+    let (_, slot) = runs
+        .iter()
+        .find(|(n, _)| *n == name)
+        .unwrap_or_else(|| panic!("`{name}` is not a registered case"));
+    slot.get_or_init(|| {
+        let case = harness::find(name).expect("registered case");
+        (case.run)(&bundled_store())
+            .unwrap_or_else(|e| panic!("case `{name}` failed to run: {e:#}"))
+    })
 }
 
 /// The golden summary first — so that after a model change every moved quantity shows up as a
