@@ -1,30 +1,93 @@
-//! Criterion benches of the inner step loops: one step of each scheme over the 144 modes of the
-//! thick CFRP Table 5 workload, a whole short run with output, and the 144-mode exact added-mass
-//! matrix. `cargo bench`.
-use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+//! Benches of the inner loops: 1000 steps of each scheme over the 144 modes of the thick CFRP
+//! Table 5 workload, the blocked step loops `simulate` runs, a whole short run with output, the
+//! 144-mode exact added-mass matrix, and the exact-acoustics memory sum (blocked FFT against
+//! direct). `cargo bench` (optionally `cargo bench -- NAME` to run the benches whose name
+//! contains NAME).
+//!
+//! A small harness of its own (no benchmarking crate: the gate's `cargo test` builds every
+//! dev-dependency, and this is all it needs): each bench is run once to warm up, then repeated
+//! until it has taken a second (at least 5, at most 1000 times); the median and the spread
+//! (min–max) of one iteration are printed. The set-up of each iteration is not timed.
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 use undex_daa::schemes::Scheme;
 use undex_daa::schemes::{ModalStates, Stepper};
 use undex_daa::simulate::Solver;
 
-fn steps(c: &mut Criterion) {
+/// The benches to run: the command line's first free argument filters by name.
+struct Harness {
+    filter: Option<String>,
+}
+
+impl Harness {
+    fn from_args() -> Harness {
+        // `cargo bench` passes `--bench`; anything else not starting with `-` is a filter.
+        let filter = std::env::args().skip(1).find(|a| !a.starts_with('-'));
+        Harness { filter }
+    }
+
+    /// Time `routine` on a fresh `setup()` each iteration.
+    fn bench<S, T>(
+        &self,
+        name: &str,
+        mut setup: impl FnMut() -> S,
+        mut routine: impl FnMut(S) -> T,
+    ) {
+        if self
+            .filter
+            .as_ref()
+            .is_some_and(|f| !name.contains(f.as_str()))
+        {
+            return;
+        }
+        black_box(routine(setup()));
+        let mut times = Vec::new();
+        let started = Instant::now();
+        while times.len() < 5 || (started.elapsed() < Duration::from_secs(1) && times.len() < 1000)
+        {
+            let input = setup();
+            let t = Instant::now();
+            black_box(routine(input));
+            times.push(t.elapsed().as_secs_f64());
+        }
+        times.sort_by(f64::total_cmp);
+        let median = times[times.len() / 2];
+        println!(
+            "{name:<45} {:>12} per iteration (min {}, max {}, {} runs)",
+            seconds(median),
+            seconds(times[0]),
+            seconds(times[times.len() - 1]),
+            times.len()
+        );
+    }
+}
+
+fn seconds(s: f64) -> String {
+    if s < 1e-3 {
+        format!("{:.2} µs", s * 1e6)
+    } else if s < 1.0 {
+        format!("{:.3} ms", s * 1e3)
+    } else {
+        format!("{s:.3} s")
+    }
+}
+
+fn steps(h: &Harness) {
     let paper = undex_daa::paper::Paper::bundled().unwrap();
     let sys = paper.table5_system(paper.table5_workload("thick_cfrp").unwrap());
     // 1000 steps (0.1 ms) from the initial state per iteration: RK4 is unstable at 0.1 µs and
     // would overflow over longer runs, and a long-decayed state would turn subnormal.
     for scheme in [Scheme::Nsfd, Scheme::Exact, Scheme::Rk4] {
-        c.bench_function(&format!("{}_1000_steps_144_modes", scheme.name()), |b| {
-            b.iter_batched(
-                || (Stepper::new(scheme, &sys, 1e-7), ModalStates::initial(&sys)),
-                |(mut stepper, mut st)| {
-                    for n in 0..1000 {
-                        stepper.step(black_box(&sys), &mut st, n as f64 * 1e-7);
-                    }
-                    st
-                },
-                BatchSize::SmallInput,
-            )
-        });
+        h.bench(
+            &format!("{}_1000_steps_144_modes", scheme.name()),
+            || (Stepper::new(scheme, &sys, 1e-7), ModalStates::initial(&sys)),
+            |(mut stepper, mut st)| {
+                for n in 0..1000 {
+                    stepper.step(black_box(&sys), &mut st, n as f64 * 1e-7);
+                }
+                st
+            },
+        );
     }
     // The blocked loops `simulate` runs (src/schemes/blocked.rs): 1000 steps of all 144 modes,
     // output terms every 10 steps, on one thread.
@@ -43,17 +106,12 @@ fn steps(c: &mut Criterion) {
             Stepper::Exact(s) => undex_daa::schemes::blocked::Blocked::from_exact(&sys, s),
             _ => unreachable!(),
         };
-        c.bench_function(
+        h.bench(
             &format!("{}_blocked_1000_steps_144_modes", scheme.name()),
-            |b| {
-                b.iter_batched(
-                    || blocked.clone(),
-                    |mut blocked| {
-                        let out = blocked.advance(black_box(&load), 10, 10);
-                        (blocked, out)
-                    },
-                    BatchSize::SmallInput,
-                )
+            || blocked.clone(),
+            |mut blocked| {
+                let out = blocked.advance(black_box(&load), 10, 10);
+                (blocked, out)
             },
         );
     }
@@ -65,30 +123,71 @@ fn steps(c: &mut Criterion) {
         output_every: 10,
         exact_output_interval: true,
     };
-    c.bench_function("nsfd_run_0.5ms_144_modes", |b| {
-        b.iter(|| undex_daa::simulate::simulate(black_box(&sys), &solver, &[]).unwrap())
-    });
+    h.bench(
+        "nsfd_run_0.5ms_144_modes",
+        || (),
+        |()| undex_daa::simulate::simulate(black_box(&sys), &solver, &[]).unwrap(),
+    );
 }
 
 /// The exact added mass of the thick CFRP plate: the 144-mode matrix (issue 10's target: well
-/// under a second).
-fn added_mass(c: &mut Criterion) {
+/// under a second). `modal_added_mass_on`, not `modal_added_mass`, which keeps what it computed.
+fn added_mass(h: &Harness) {
     use undex_daa::model::basis::odd_modes;
     use undex_daa::model::fluid::Fluid;
-    use undex_daa::model::rayleigh::modal_added_mass;
+    use undex_daa::model::rayleigh::{cells_for, modal_added_mass_on};
     let paper = undex_daa::paper::Paper::bundled().unwrap();
     let plate = paper.cfrp_plate(
         undex_daa::paper::THICK_SIDE_M,
         undex_daa::model::readings::CfrpStacking::default(),
     );
     let modes = odd_modes(undex_daa::paper::CFRP_MODES_PER_DIRECTION);
-    let mut group = c.benchmark_group("exact_added_mass");
-    group.sample_size(10);
-    group.bench_function("matrix_144_modes", |b| {
-        b.iter(|| modal_added_mass(&Fluid::SEA_WATER, black_box(&plate.basis()), &modes))
-    });
-    group.finish();
+    h.bench(
+        "exact_added_mass_matrix_144_modes",
+        || (),
+        |()| {
+            modal_added_mass_on(
+                &Fluid::SEA_WATER,
+                black_box(&plate.basis()),
+                &modes,
+                cells_for(&modes),
+            )
+        },
+    );
 }
 
-criterion_group!(benches, steps, added_mass);
-criterion_main!(benches);
+/// The exact-acoustics memory sum of `daa1_accuracy`'s steel plate (9 modes, 0.1 µs, 10⁴
+/// steps): the blocked FFT sum (the default) against the direct one (src/model/memory_sum.rs).
+fn memory_sum(h: &Harness) {
+    use undex_daa::model::basis::odd_modes;
+    use undex_daa::model::fluid::Fluid;
+    use undex_daa::model::memory_sum::Convolution;
+    use undex_daa::model::retarded_plate::baffled_plate_system;
+    let paper = undex_daa::paper::Paper::bundled().unwrap();
+    let plate = paper.steel_plate(undex_daa::paper::THICK_SIDE_M);
+    let sys = baffled_plate_system(&Fluid::SEA_WATER, &plate, &odd_modes(3), 1e-7);
+    let wave = undex_daa::paper::steel_step_wave();
+    for (name, convolution) in [
+        (
+            "exact_acoustics_9_modes_10000_steps_blocked",
+            Convolution::Blocked,
+        ),
+        (
+            "exact_acoustics_9_modes_10000_steps_direct",
+            Convolution::Direct,
+        ),
+    ] {
+        h.bench(
+            name,
+            || (),
+            |()| sys.response_using(&wave, 10_000, false, convolution, &|_| {}),
+        );
+    }
+}
+
+fn main() {
+    let h = Harness::from_args();
+    steps(&h);
+    added_mass(&h);
+    memory_sum(&h);
+}

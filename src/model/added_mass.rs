@@ -149,8 +149,8 @@ mod tests {
             &AS_PRINTED,
         );
         let by_hand = 0.5 * 1025.0 * 0.1 * 0.9898 * 64.0 / PI.powi(4);
-        assert!((mf - by_hand).abs() < 1e-12 * by_hand);
-        assert!((mf - 33.33).abs() < 0.01);
+        crate::assert_rel!(mf, by_hand, 1e-12);
+        crate::assert_abs!(mf, 33.33, 0.01);
     }
 
     #[test]

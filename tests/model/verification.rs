@@ -236,14 +236,23 @@ fn powered_exact_step_is_k_fine_steps() {
                     }
                 }
             }
-            // The k-fold product rounds k times (measured: 4.6e-13 at k = 100 on the CFRP
-            // plate, 1.8e-15 on the rigid plate); the direct exponential at kΔt differs from
-            // k fine steps by up to 6.6e-12 (CFRP, k = 100).
+            // Both gaps are rounding, and the bounds are rounding bounds with a margin for any
+            // change of the physics (the added mass, the modes) that leaves the integrator
+            // alone; a wrong term of the propagator differs by 1e-4 or more. The k-fold product
+            // rounds k times (measured: 4.6e-13 at k = 100 on the CFRP plate, 1.8e-15 on the
+            // rigid plate). The direct exponential at kΔt against k fine steps: 6.6e-12 (CFRP,
+            // k = 100), 1.2e-11 after a 2 % change of Greenspon's prefactor, so the bound is
+            // 1e-10.
+            let product_bound = k as f64 * 1e-14;
             assert!(
-                vs_product < k as f64 * 1e-14,
-                "{name}, k = {k}: {vs_product:e}"
+                vs_product < product_bound,
+                "{name}, k = {k}: k-fold product against the powered step {vs_product:e} of the row scale, bound {product_bound:e} (rounding)"
             );
-            assert!(vs_direct < 1e-11, "{name}, k = {k}: {vs_direct:e}");
+            let direct_bound = 1e-10;
+            assert!(
+                vs_direct < direct_bound,
+                "{name}, k = {k}: direct exponential at kΔt against the powered step {vs_direct:e} of the row scale, bound {direct_bound:e} (rounding)"
+            );
         }
     }
 }
