@@ -2,11 +2,11 @@
 //! added-mass matrix and the exact-acoustics kernels depend only on the fluid, the plate's size
 //! and the modes, and several cases of `validate` ask for the same ones.
 
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Up to `capacity` (key, value) pairs, the oldest dropped first.
 pub struct Recent<K, V> {
-    entries: Mutex<Vec<(K, V)>>,
+    entries: Mutex<Vec<(K, Arc<OnceLock<V>>)>>,
     capacity: usize,
 }
 
@@ -18,24 +18,26 @@ impl<K: PartialEq, V: Clone> Recent<K, V> {
         }
     }
 
-    /// The kept value of `key`, or `compute()` (kept). Two threads asking for the same new key
-    /// may both compute it; the value is the same.
+    /// The kept value of `key`, or `compute()` (kept). A second thread asking for a key being
+    /// computed waits for that value instead of computing it again.
     pub fn get_or_compute(&self, key: K, compute: impl FnOnce() -> V) -> V {
-        // A poisoned lock only means another thread panicked while holding it; every entry is
-        // pushed whole.
-        let lock = || self.entries.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some((_, v)) = lock().iter().find(|(k, _)| *k == key) {
-            return v.clone();
-        }
-        let value = compute();
-        let mut entries = lock();
-        if !entries.iter().any(|(k, _)| *k == key) {
-            if entries.len() >= self.capacity {
-                entries.remove(0);
+        let cell = {
+            // A poisoned lock only means another thread panicked while holding it; the list
+            // is whole at every unlock.
+            let mut entries = self.entries.lock().unwrap_or_else(|e| e.into_inner());
+            match entries.iter().find(|(k, _)| *k == key) {
+                Some((_, cell)) => Arc::clone(cell),
+                None => {
+                    if entries.len() >= self.capacity {
+                        entries.remove(0);
+                    }
+                    let cell = Arc::new(OnceLock::new());
+                    entries.push((key, Arc::clone(&cell)));
+                    cell
+                }
             }
-            entries.push((key, value.clone()));
-        }
-        value
+        };
+        cell.get_or_init(compute).clone()
     }
 }
 

@@ -67,8 +67,10 @@ struct Term {
 pub struct RitzPlate {
     /// (m, n) of each w term, in order.
     pub modes: Vec<Mode>,
-    /// The in-air modes, sorted by frequency (one eigen-decomposition, at construction).
+    /// The in-air modes, sorted by frequency (decomposed once, at construction).
     in_air: Vec<RitzMode>,
+    /// The independent problems solved: 2 when the half-turn classes decouple, else 1.
+    classes: usize,
 }
 
 /// One Ritz wet-free (in-air) mode.
@@ -88,6 +90,19 @@ impl RitzPlate {
         length_y_m: f64,
         areal_mass_kg_per_m2: f64,
         terms: u32,
+    ) -> RitzPlate {
+        Self::build(s, length_x_m, length_y_m, areal_mass_kg_per_m2, terms, true)
+    }
+
+    /// [`RitzPlate::new`], split into the two half-turn classes when `split` and the stiffness
+    /// allows it.
+    fn build(
+        s: &SectionStiffness,
+        length_x_m: f64,
+        length_y_m: f64,
+        areal_mass_kg_per_m2: f64,
+        terms: u32,
+        split: bool,
     ) -> RitzPlate {
         let modes: Vec<Mode> = (1..=terms)
             .flat_map(|m| (1..=terms).map(move |n| Mode { m, n }))
@@ -172,26 +187,52 @@ impl RitzPlate {
                 }
             }
         }
-        let kww = k.view((0, 0), (count, count)).into_owned();
-        let kwr = k.view((0, count), (count, rotations)).into_owned();
-        let krr = k.view((count, count), (rotations, rotations)).into_owned();
-        // K_wr K_rr⁻¹ K_rw = YᵀY with L Y = K_rw (K_rr = L Lᵀ): one triangular solve and a
-        // product.
-        let condensed = match krr.cholesky() {
-            Some(ch) => {
-                let y = ch
-                    .l()
-                    .solve_lower_triangular(&kwr.transpose())
-                    .expect("a Cholesky factor has a non-zero diagonal");
-                &kww - y.transpose() * &y
-            }
-            None => DMatrix::from_element(count, count, f64::NAN),
+        // Under the half-turn (x, y) → (a − x, b − y) every term of w, ψx and ψy is even or odd
+        // with (−1)^(m+n) (ψ, a rotation, flips sign with the turn, and its cosine factor with
+        // it), and the bending–twisting couplings are invariant: the stiffness does not couple
+        // the two classes, so each is condensed and solved on its own (a quarter of the work of
+        // the whole). Checked on the assembled matrix: any coupling entry that is not exactly
+        // zero and the problem is solved whole.
+        let parity: Vec<u32> = modes
+            .iter()
+            .chain(&x_terms)
+            .chain(&y_terms)
+            .map(|md| (md.m + md.n) % 2)
+            .collect();
+        let decoupled = split
+            && (0..parity.len())
+                .all(|i| (0..parity.len()).all(|j| parity[i] == parity[j] || k[(i, j)] == 0.0));
+        let classes: Vec<Vec<usize>> = if decoupled {
+            (0..2)
+                .map(|c| (0..parity.len()).filter(|&i| parity[i] == c).collect())
+                .collect()
+        } else {
+            vec![(0..parity.len()).collect()]
         };
-        let condensed = (&condensed + condensed.transpose()) * 0.5;
         let mass = areal_mass_kg_per_m2 * length_x_m * length_y_m / 4.0;
-        let eig = condensed.symmetric_eigen();
-        let mut in_air: Vec<RitzMode> = (0..modes.len())
-            .map(|j| {
+        let mut in_air: Vec<RitzMode> = Vec::with_capacity(count);
+        for class in &classes {
+            let w: Vec<usize> = class.iter().copied().filter(|&i| i < count).collect();
+            let r: Vec<usize> = class.iter().copied().filter(|&i| i >= count).collect();
+            let block = |rows: &[usize], cols: &[usize]| {
+                DMatrix::from_fn(rows.len(), cols.len(), |i, j| k[(rows[i], cols[j])])
+            };
+            let (kww, kwr, krr) = (block(&w, &w), block(&w, &r), block(&r, &r));
+            // K_wr K_rr⁻¹ K_rw = YᵀY with L Y = K_rw (K_rr = L Lᵀ): one triangular solve and a
+            // product.
+            let condensed = match krr.cholesky() {
+                Some(ch) => {
+                    let y = ch
+                        .l()
+                        .solve_lower_triangular(&kwr.transpose())
+                        .expect("a Cholesky factor has a non-zero diagonal");
+                    &kww - y.transpose() * &y
+                }
+                None => DMatrix::from_element(w.len(), w.len(), f64::NAN),
+            };
+            let condensed = (&condensed + condensed.transpose()) * 0.5;
+            let eig = condensed.symmetric_eigen();
+            in_air.extend((0..w.len()).map(|j| {
                 let v = eig.eigenvectors.column(j);
                 let total: f64 = v.iter().map(|x| x * x).sum();
                 let (best, share) = v.iter().enumerate().fold((0, 0.0), |acc, (k, x)| {
@@ -199,13 +240,23 @@ impl RitzPlate {
                 });
                 RitzMode {
                     frequency_hz: (eig.eigenvalues[j] / mass).max(0.0).sqrt() / (2.0 * PI),
-                    dominant: modes[best],
+                    dominant: modes[w[best]],
                     participation: share / total,
                 }
-            })
-            .collect();
+            }));
+        }
         in_air.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        RitzPlate { modes, in_air }
+        RitzPlate {
+            modes,
+            in_air,
+            classes: classes.len(),
+        }
+    }
+
+    /// How many independent eigenproblems the plate was solved as: 2 when the half-turn
+    /// classes decouple (every case of this project), 1 otherwise.
+    pub fn independent_problems(&self) -> usize {
+        self.classes
     }
 
     /// The in-air modes, sorted by frequency.
@@ -263,6 +314,35 @@ mod tests {
                 / (2.0 * PI);
             crate::assert_rel!(r.frequency_hz, navier, 1e-10);
             crate::assert_abs!(r.participation, 1.0, 1e-12);
+        }
+    }
+
+    /// The half-turn classes decouple on a laminate with bending–twisting coupling (the
+    /// paper's CFRP stacking), and solving them apart gives the frequencies of the whole
+    /// problem.
+    #[test]
+    fn the_half_turn_classes_decouple_and_give_the_whole_problems_frequencies() {
+        let paper = crate::paper::Paper::bundled().unwrap();
+        let plate = paper.cfrp_plate(
+            crate::paper::THICK_SIDE_M,
+            crate::model::readings::CfrpStacking::default(),
+        );
+        let s = plate.section();
+        assert!(s.d16_n_m.abs() > 1e-3 * s.d11_n_m, "a coupled laminate");
+        let args = (
+            plate.length_x_m,
+            plate.length_y_m,
+            plate.areal_mass_kg_per_m2(),
+        );
+        let split = RitzPlate::build(&s, args.0, args.1, args.2, 8, true);
+        let whole = RitzPlate::build(&s, args.0, args.1, args.2, 8, false);
+        assert_eq!(
+            (split.independent_problems(), whole.independent_problems()),
+            (2, 1)
+        );
+        assert_eq!(split.in_air.len(), whole.in_air.len());
+        for (a, b) in split.in_air.iter().zip(&whole.in_air).take(20) {
+            crate::assert_rel!(a.frequency_hz, b.frequency_hz, 1e-9);
         }
     }
 

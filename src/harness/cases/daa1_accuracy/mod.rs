@@ -286,15 +286,23 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             check_kernel_limits: false,
         },
     ];
-    for config in &configurations {
-        let (section, figure) = plates::plate_section(
-            &mut checks,
+    // The two plates are independent: run side by side, their checks, sections and figures
+    // kept in this order (they share the kernels of the 0.1 m square, computed once).
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let plates = crate::parallel::try_map(configurations.len(), threads, &|i| {
+        let mut own = CheckList::new(NAME);
+        plates::plate_section(
+            &mut own,
             &crate::model::fluid::Fluid::SEA_WATER,
-            config,
+            &configurations[i],
             TIME_STEP_S,
             PEAK_ACCURACY,
             STATIC_ACCURACY,
-        )?;
+        )
+        .map(|(section, figure)| (own, section, figure))
+    })?;
+    for (own, section, figure) in plates {
+        checks.records.extend(own.records);
         sections.push(section);
         figures.push(figure);
     }
