@@ -38,7 +38,7 @@ pub fn run_case(name: &str) -> &'static CaseOutput {
 /// snapshot diff (`cargo insta test --review`, or `INSTA_UPDATE=always cargo test`) even when
 /// checks fail — then every check as declared, each failure with its values.
 pub fn assert_case_and_snapshot(output: &CaseOutput) {
-    insta::with_settings!({snapshot_path => "../../golden", prepend_module_to_snapshot => false, omit_expression => true}, {
+    insta::with_settings!({snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/golden"), prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!(output.name.clone(), output.golden_summary());
     });
     let unexpected: Vec<String> = output
