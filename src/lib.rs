@@ -34,6 +34,7 @@
 //! | Beyond the paper: the baffled plate (blocked pressure 2Pi, DAA1 on the radiated pressure) | [`model::daa1`] (`ModalSystem::baffled`) |
 //! | Beyond the paper: exact acoustics of the baffled rigid plate (retarded Rayleigh integral) | [`model::retarded`] |
 //! | Beyond the paper: exact acoustics of the baffled plate (modal retarded kernels) | [`model::retarded_plate`] |
+//! | The exact acoustics' memory integral, direct or by block FFT | [`model::memory_sum`] |
 //! | Beyond the paper: charge–standoff maps | [`sweep`] |
 //!
 //! ## Layers

@@ -2,8 +2,8 @@
 //! temporary files and exit with a clear message instead of being cut off mid-write; and a
 //! watchdog for the phases that do not poll (a set-up's matrices, an eigenproblem): if the
 //! process has not ended [`GRACE`] after the signal, the watchdog waits for any folder swap in
-//! progress ([`Critical`]) to finish, removes the temporary files registered with
-//! [`register_temporary`], and exits with status 130. So every phase ends within about a
+//! progress (`Critical`) to finish, removes the temporary files registered with
+//! `register_temporary`, and exits with status 130. So every phase ends within about a
 //! second, and what a killed run would leave (a staging folder) is cleaned by the next run.
 
 use std::path::{Path, PathBuf};
