@@ -947,3 +947,104 @@ fn an_error_does_not_echo_a_huge_value() {
     assert!(err.contains("characters not shown"), "{err}");
     assert!(err.contains("huge.toml"), "{err}");
 }
+
+/// A light sweep (4 modes, 12 points), its charge range given by `to_kg`.
+fn light_sweep(to_kg: f64) -> String {
+    format!(
+        r#"
+[load]
+kind = "tnt"
+charge_mass = 10.0
+standoff = 20.0
+[structure]
+kind = "plate"
+length_x = 0.1
+length_y = 0.1
+density = 7800
+modes = 2
+added_mass = "greenspon"
+material = {{ kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, thickness = 5.76e-3 }}
+[solver]
+scheme = "exact"
+time_step = 1e-7
+duration = 1e-3
+output_every = 50
+[sweep]
+charge_mass = {{ from = 1.0, to = {to_kg}, points = 3 }}
+standoff = {{ from = 10.0, to = 100.0, points = 4, spacing = "linear" }}
+"#
+    )
+}
+
+/// Issue 23: a sweep killed between writing `sweep.csv` and `sweep.svg` once left a new map
+/// beside the old picture. Killed at each step of its folder write, the folder holds the old
+/// pair or the new pair, never one of each, and the next run completes it.
+#[test]
+fn a_sweep_killed_at_any_moment_leaves_a_matching_pair() {
+    use std::io::{BufRead, BufReader};
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = |scenario: &Path, out: &Path| {
+        bin()
+            .arg("sweep")
+            .arg(scenario)
+            .arg("--out")
+            .arg(out)
+            .output()
+            .unwrap()
+    };
+    let pair = |out: &Path| {
+        (
+            std::fs::read_to_string(out.join("sweep.csv")).unwrap(),
+            std::fs::read_to_string(out.join("sweep.svg")).unwrap(),
+        )
+    };
+    // The two maps, each written whole into a folder of its own.
+    let (old_s, new_s) = (
+        write(dir.path(), "old.toml", &light_sweep(100.0)),
+        write(dir.path(), "new.toml", &light_sweep(50.0)),
+    );
+    let (old_ref, new_ref) = (dir.path().join("old_ref"), dir.path().join("new_ref"));
+    assert_eq!(sweep(&old_s, &old_ref).status.code(), Some(0));
+    assert_eq!(sweep(&new_s, &new_ref).status.code(), Some(0));
+    let (old_pair, new_pair) = (pair(&old_ref), pair(&new_ref));
+    assert_ne!(old_pair.0, new_pair.0, "the two maps differ");
+    for point in ["staged", "carried", "swapped"] {
+        let out = dir.path().join(format!("map_{point}"));
+        assert_eq!(sweep(&old_s, &out).status.code(), Some(0));
+        let mut child = bin()
+            .arg("sweep")
+            .arg(&new_s)
+            .arg("--out")
+            .arg(&out)
+            .env("UNDEX_DAA_TEST_PAUSE_AT", point)
+            .env("UNDEX_DAA_TEST_PAUSE_MS", "60000")
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let lines = BufReader::new(child.stderr.take().unwrap()).lines();
+        let paused = lines
+            .map_while(Result::ok)
+            .any(|l| l == format!("paused at {point}"));
+        assert!(paused, "sweep never paused at {point}");
+        child.kill().unwrap();
+        child.wait().unwrap();
+        let now = pair(&out);
+        assert!(
+            now == old_pair || now == new_pair,
+            "killed at {point}: sweep.csv and sweep.svg are not from the same run"
+        );
+        // The next run cleans what the killed one left and writes the new pair.
+        assert_eq!(
+            sweep(&new_s, &out).status.code(),
+            Some(0),
+            "after a kill at {point}"
+        );
+        assert_eq!(pair(&out), new_pair, "after a kill at {point}");
+    }
+    let leftovers: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .filter(|n| n.contains("staging"))
+        .collect();
+    assert!(leftovers.is_empty(), "leftovers {leftovers:?}");
+}
