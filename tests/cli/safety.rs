@@ -1048,3 +1048,36 @@ fn a_sweep_killed_at_any_moment_leaves_a_matching_pair() {
         .collect();
     assert!(leftovers.is_empty(), "leftovers {leftovers:?}");
 }
+
+/// Issue 23: SIGINT during `bench` once panicked in its timing loop (src/bench.rs:144). It ends
+/// within a second with exit 130, no panic and no output folder.
+#[test]
+fn an_interrupted_bench_ends_at_once_without_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("timing");
+    let child = bin()
+        .arg("bench")
+        .arg("--out")
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(700));
+    let sent = Instant::now();
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success(), "kill -INT");
+    let o = child.wait_with_output().unwrap();
+    let took = sent.elapsed();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        took < Duration::from_millis(1500),
+        "bench took {took:?} after SIGINT"
+    );
+    assert!(!out.exists(), "no output folder after an interrupt");
+}
