@@ -338,36 +338,10 @@ fn simulate_with_rotary_inertia() {
     );
 }
 
-const SWEEP: &str = r#"
-[load]
-kind = "tnt"
-charge_mass = 10.0
-standoff = 20.0
-
-[structure]
-kind = "plate"
-length_x = 0.1
-length_y = 0.1
-density = 7800
-modes = 2
-added_mass = "greenspon"
-material = { kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, thickness = 5.76e-3 }
-
-[solver]
-scheme = "exact"
-time_step = 1e-7
-duration = 1e-3
-output_every = 50
-
-[sweep]
-charge_mass = { from = 1.0, to = 100.0, points = 3 }
-standoff = { from = 10.0, to = 100.0, points = 4, spacing = "linear" }
-"#;
-
 #[test]
 fn sweep_writes_its_map_into_its_own_folder_only() {
     let dir = tempfile::tempdir().unwrap();
-    let p = scenario(dir.path(), "sweep.toml", SWEEP);
+    let p = scenario(dir.path(), "sweep.toml", crate::LIGHT_SWEEP);
     let out_dir = dir.path().join("map");
     let run = |out: &Path| {
         bin()
@@ -460,7 +434,7 @@ fn sweep_refuses_the_retarded_fluid_model() {
         "retarded.toml",
         &format!(
             "[fluid]\nmodel = \"retarded\"\n{}",
-            SWEEP.replace("[structure]", "[structure]\nbaffle = true")
+            crate::LIGHT_SWEEP.replace("[structure]", "[structure]\nbaffle = true")
         ),
     );
     let out = bin()
@@ -485,12 +459,16 @@ fn sweep_needs_a_grid_a_tnt_load_and_a_plate() {
     let cases = [
         (
             "no_grid.toml",
-            SWEEP.split("[sweep]").next().unwrap().to_string(),
+            crate::LIGHT_SWEEP
+                .split("[sweep]")
+                .next()
+                .unwrap()
+                .to_string(),
             "[sweep]",
         ),
         (
             "no_tnt.toml",
-            SWEEP.replace(
+            crate::LIGHT_SWEEP.replace(
                 "kind = \"tnt\"\ncharge_mass = 10.0\nstandoff = 20.0",
                 "kind = \"step\"\npeak_pressure = 1e6",
             ),
@@ -498,24 +476,24 @@ fn sweep_needs_a_grid_a_tnt_load_and_a_plate() {
         ),
         (
             "bad_points.toml",
-            SWEEP.replace("points = 3 }", "points = 0 }"),
+            crate::LIGHT_SWEEP.replace("points = 3 }", "points = 0 }"),
             "sweep.charge_mass.points",
         ),
         (
             "bad_spacing.toml",
-            SWEEP.replace("spacing = \"linear\"", "spacing = \"cubic\""),
+            crate::LIGHT_SWEEP.replace("spacing = \"linear\"", "spacing = \"cubic\""),
             "sweep.standoff.spacing",
         ),
         (
             "unknown_key.toml",
-            SWEEP.replace("points = 4,", "points = 4, step = 2,"),
+            crate::LIGHT_SWEEP.replace("points = 4,", "points = 4, step = 2,"),
             "step",
         ),
         // Issue 23: a 200 × 200 map of heavy points (hours) once started; refused up front with
         // the estimate, as `simulate` refuses a run too long.
         (
             "too_much_work.toml",
-            SWEEP
+            crate::LIGHT_SWEEP
                 .replace("points = 3 }", "points = 200 }")
                 .replace("points = 4,", "points = 200,")
                 // (The exact scheme steps 64 intervals per fundamental period whatever

@@ -479,26 +479,14 @@ duration = 1e-4
             .stderr(Stdio::piped())
             .spawn()
             .unwrap();
-        std::thread::sleep(Duration::from_millis(700));
-        let sent = Instant::now();
-        let status = Command::new("kill")
-            .args([signal, &child.id().to_string()])
-            .status()
-            .unwrap();
-        assert!(status.success());
-        let o = child.wait_with_output().unwrap();
-        let took = sent.elapsed();
+        let (o, took) = signal_after(child, signal, 700);
         assert_eq!(o.status.code(), Some(130), "{args:?}: {}", stderr(&o));
         assert!(
             took < Duration::from_millis(1500),
             "{args:?} took {took:?} after {signal}"
         );
-        let names: Vec<String> = std::fs::read_dir(dir.path())
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
-            .collect();
         assert_eq!(
-            names,
+            names_in(dir.path()),
             vec!["heavy.toml"],
             "{args:?}: no output and no temporary file"
         );
@@ -948,32 +936,31 @@ fn an_error_does_not_echo_a_huge_value() {
     assert!(err.contains("huge.toml"), "{err}");
 }
 
-/// A light sweep (4 modes, 12 points), its charge range given by `to_kg`.
+/// The light sweep with its charge range up to `to_kg`.
 fn light_sweep(to_kg: f64) -> String {
-    format!(
-        r#"
-[load]
-kind = "tnt"
-charge_mass = 10.0
-standoff = 20.0
-[structure]
-kind = "plate"
-length_x = 0.1
-length_y = 0.1
-density = 7800
-modes = 2
-added_mass = "greenspon"
-material = {{ kind = "isotropic", youngs_modulus = 200e9, poisson_ratio = 0.3, thickness = 5.76e-3 }}
-[solver]
-scheme = "exact"
-time_step = 1e-7
-duration = 1e-3
-output_every = 50
-[sweep]
-charge_mass = {{ from = 1.0, to = {to_kg}, points = 3 }}
-standoff = {{ from = 10.0, to = 100.0, points = 4, spacing = "linear" }}
-"#
-    )
+    crate::LIGHT_SWEEP.replace("to = 100.0", &format!("to = {to_kg}"))
+}
+
+/// The names in `dir`.
+fn names_in(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect()
+}
+
+/// Send `signal` to `child` after `after_ms`: its output, and how long it took to end after the
+/// signal.
+fn signal_after(child: std::process::Child, signal: &str, after_ms: u64) -> (Output, Duration) {
+    std::thread::sleep(Duration::from_millis(after_ms));
+    let sent = Instant::now();
+    let status = Command::new("kill")
+        .args([signal, &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success(), "kill {signal}");
+    let o = child.wait_with_output().unwrap();
+    (o, sent.elapsed())
 }
 
 /// Issue 23: a sweep killed between writing `sweep.csv` and `sweep.svg` once left a new map
@@ -1041,9 +1028,8 @@ fn a_sweep_killed_at_any_moment_leaves_a_matching_pair() {
         );
         assert_eq!(pair(&out), new_pair, "after a kill at {point}");
     }
-    let leftovers: Vec<String> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+    let leftovers: Vec<String> = names_in(dir.path())
+        .into_iter()
         .filter(|n| n.contains("staging"))
         .collect();
     assert!(leftovers.is_empty(), "leftovers {leftovers:?}");
@@ -1063,15 +1049,7 @@ fn an_interrupted_bench_ends_at_once_without_a_panic() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(700));
-    let sent = Instant::now();
-    let status = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(status.success(), "kill -INT");
-    let o = child.wait_with_output().unwrap();
-    let took = sent.elapsed();
+    let (o, took) = signal_after(child, "-INT", 700);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(130), "{err}");
     assert!(!err.contains("panicked"), "{err}");
