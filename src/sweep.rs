@@ -218,11 +218,20 @@ pub const INTERVALS_PER_PERIOD: f64 = 64.0;
 /// so its stepping need not follow `output_every`. The exact scheme without cavitation steps
 /// from output to output and refines the peak on the Δt grid (`simulate`'s output interval), at
 /// [`INTERVALS_PER_PERIOD`] intervals per in-air fundamental period whatever the scenario's
-/// `output_every`; NSFD and RK4 take their peak over the outputs, so the scenario already sets
-/// them to output at every step.
+/// `output_every`; NSFD and RK4 take their peak over the outputs, so they output at every step
+/// (the peak over the Δt grid).
 pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
     let solver = &inputs.solver;
-    if solver.scheme != crate::schemes::Scheme::Exact || solver.cavitation {
+    if solver.scheme != crate::schemes::Scheme::Exact {
+        return SweepInputs {
+            solver: Solver {
+                output_every: 1,
+                ..*solver
+            },
+            ..inputs.clone()
+        };
+    }
+    if solver.cavitation {
         return inputs.clone();
     }
     // In air, ω² = K_mn/ms (Eq. (18)); the slowest of the scenario's modes.

@@ -468,18 +468,8 @@ impl Scenario {
                 expected: "\"plate\": `sweep` maps w_max/h".into(),
             });
         };
-        // `sweep` writes no time series, so its peaks need not follow output_every: NSFD and
-        // RK4 take theirs over the output samples, so they output at every step here (the
-        // peak over the Δt grid); the exact scheme finds that peak at any output interval, and
-        // `sweep::run` picks its fastest one (`sweep::with_fastest_stepping`).
-        let solver = if solver.scheme == crate::schemes::Scheme::Exact {
-            solver
-        } else {
-            Solver {
-                output_every: 1,
-                ..solver
-            }
-        };
+        // `sweep::run` chooses its own stepping (`sweep::with_fastest_stepping`): a sweep
+        // writes no time series.
         Ok((
             crate::sweep::SweepInputs {
                 fluid: self.fluid,
