@@ -104,21 +104,33 @@ struct FarLags {
 }
 
 /// The memory sum of one run: push a_0, a_1, … and ask for h_n in between.
-pub struct MemorySum<'a> {
-    /// (J + 1)·N² weights, `weights[k·N² + i·N + j]`.
-    weights: &'a [f64],
+pub struct MemorySum {
     modes: usize,
     last_lag: usize,
-    /// The last `ring_len` accelerations, `ring[(j mod ring_len)·N + i]`.
-    ring: Vec<f64>,
-    ring_len: usize,
+    /// The accelerations pushed, oldest first, `past[s·N + j]`; the last J of them are kept
+    /// (the window is moved to the front when the buffer fills), so that every sum over lags
+    /// reads one contiguous slice.
+    past: Vec<f64>,
+    /// Steps held in `past`.
+    held: usize,
+    capacity: usize,
     pushed: usize,
-    far: Option<FarLags>,
+    lags: Lags,
 }
 
-impl<'a> MemorySum<'a> {
-    /// For the weights of J + 1 kernel points of N × N.
-    pub fn new(weights: &'a [f64], modes: usize, convolution: Convolution) -> MemorySum<'a> {
+/// How the lags are summed.
+enum Lags {
+    /// All J lags as one dot product per output mode:
+    /// `weights[(i·J + u)·N + j]` = (W_{J−u})_ij, u = 0 … J − 1.
+    Direct {
+        weights: Vec<f64>,
+    },
+    Blocked(Box<FarLags>),
+}
+
+impl MemorySum {
+    /// For the weights of J + 1 kernel points of N × N, `weights[k·N² + i·N + j]`.
+    pub fn new(weights: &[f64], modes: usize, convolution: Convolution) -> MemorySum {
         let nn = modes * modes;
         assert!(
             nn > 0 && weights.len().is_multiple_of(nn),
@@ -126,27 +138,38 @@ impl<'a> MemorySum<'a> {
         );
         let last_lag = weights.len() / nn - 1;
         let plan = Plan::new(modes, last_lag, convolution);
-        let far = plan
-            .block
-            .map(|(block, size)| FarLags::new(weights, modes, last_lag, block, size));
-        let ring_len = last_lag + far.as_ref().map_or(0, |f| f.block) + 1;
+        let lags = match plan.block {
+            Some((block, size)) => Lags::Blocked(Box::new(FarLags::new(
+                weights, modes, last_lag, block, size,
+            ))),
+            None => Lags::Direct {
+                weights: lags_by_output_mode(weights, modes, last_lag, last_lag),
+            },
+        };
+        let capacity = 2 * last_lag.max(512);
         MemorySum {
-            weights,
             modes,
             last_lag,
-            ring: vec![0.0; ring_len * modes],
-            ring_len,
+            past: vec![0.0; capacity * modes],
+            held: 0,
+            capacity,
             pushed: 0,
-            far,
+            lags,
         }
     }
 
     /// Record a_n (n = the number pushed so far).
     pub fn push(&mut self, a: &[f64]) {
         let n = self.modes;
-        let slot = self.pushed % self.ring_len;
-        self.ring[slot * n..(slot + 1) * n].copy_from_slice(a);
-        if let Some(far) = &mut self.far {
+        if self.held == self.capacity {
+            let keep = self.last_lag;
+            self.past
+                .copy_within((self.held - keep) * n..self.held * n, 0);
+            self.held = keep;
+        }
+        self.past[self.held * n..(self.held + 1) * n].copy_from_slice(a);
+        self.held += 1;
+        if let Lags::Blocked(far) = &mut self.lags {
             let s = self.pushed % far.block;
             far.block_a[s * n..(s + 1) * n].copy_from_slice(a);
         }
@@ -156,33 +179,26 @@ impl<'a> MemorySum<'a> {
     /// h_n into `out`, for n = the number of accelerations pushed (a_0 … a_{n−1} known).
     pub fn history(&mut self, out: &mut [f64]) {
         let step = self.pushed;
-        let (n, nn) = (self.modes, self.modes * self.modes);
-        out.fill(0.0);
-        match &mut self.far {
-            None => {
-                // a_{step−1}, a_{step−2}, … walking back through the ring.
-                let mut slot = step % self.ring_len;
-                for k in 1..=step.min(self.last_lag) {
-                    let wk = &self.weights[k * nn..(k + 1) * nn];
-                    slot = if slot == 0 {
-                        self.ring_len - 1
-                    } else {
-                        slot - 1
-                    };
-                    let past = &self.ring[slot * n..(slot + 1) * n];
-                    for (j, &aj) in past.iter().enumerate() {
-                        // 𝓗 is symmetric: column j is row j.
-                        for (h, wij) in out.iter_mut().zip(&wk[j * n..(j + 1) * n]) {
-                            *h += wij * aj;
-                        }
-                    }
+        let n = self.modes;
+        let j = self.last_lag;
+        match &mut self.lags {
+            Lags::Direct { weights } => {
+                // a_{step−m} … a_{step−1} against the lags m … 1.
+                let m = step.min(j);
+                let window = &self.past[(self.held - m) * n..self.held * n];
+                for (i, h) in out.iter_mut().enumerate() {
+                    *h = dot(&weights[(i * j + j - m) * n..(i + 1) * j * n], window);
                 }
             }
-            Some(far) => {
+            Lags::Blocked(far) => {
+                out.fill(0.0);
                 let b = far.block;
                 let r = step % b;
                 if r == 0 && step > 0 {
-                    far.refresh(&self.ring, self.ring_len, n, self.last_lag, step);
+                    // a_{step−J} … a_{step−1} (fewer before step J).
+                    let m = step.min(j);
+                    let window = &self.past[(self.held - m) * n..self.held * n];
+                    far.refresh(window, n, j);
                 }
                 if step >= b {
                     out.copy_from_slice(&far.far[r * n..(r + 1) * n]);
@@ -199,10 +215,29 @@ impl<'a> MemorySum<'a> {
     }
 }
 
+/// The lags 1 … `count` laid out for one dot product per output mode against the accelerations
+/// oldest first: `[(i·count + u)·N + j]` = (W_{count−u})_ij, zero past the last lag J.
+fn lags_by_output_mode(weights: &[f64], modes: usize, last_lag: usize, count: usize) -> Vec<f64> {
+    let nn = modes * modes;
+    let mut laid = vec![0.0; modes * count * modes];
+    for i in 0..modes {
+        for u in 0..count {
+            let k = count - u;
+            if k <= last_lag {
+                // 𝓗 is symmetric: row i is column i.
+                let w = &weights[k * nn + i * modes..k * nn + (i + 1) * modes];
+                laid[(i * count + u) * modes..(i * count + u + 1) * modes].copy_from_slice(w);
+            }
+        }
+    }
+    laid
+}
+
 /// Σ x_k y_k in eight independent partial sums (they vectorize).
 fn dot(x: &[f64], y: &[f64]) -> f64 {
-    let mut acc = [0.0; 8];
-    let (xc, yc) = (x.chunks_exact(8), y.chunks_exact(8));
+    const LANES: usize = 8;
+    let mut acc = [0.0; LANES];
+    let (xc, yc) = (x.chunks_exact(LANES), y.chunks_exact(LANES));
     let tail: f64 = xc
         .remainder()
         .iter()
@@ -210,7 +245,7 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
         .map(|(a, b)| a * b)
         .sum();
     for (a, b) in xc.zip(yc) {
-        for k in 0..8 {
+        for k in 0..LANES {
             acc[k] += a[k] * b[k];
         }
     }
@@ -249,17 +284,7 @@ impl FarLags {
         let scratch_len = forward
             .get_inplace_scratch_len()
             .max(inverse.get_inplace_scratch_len());
-        let mut near_weights = vec![0.0; modes * block * modes];
-        for i in 0..modes {
-            for u in 0..block {
-                let k = block - u;
-                if k <= last_lag {
-                    let w = &weights[k * nn + i * modes..k * nn + (i + 1) * modes];
-                    near_weights[(i * block + u) * modes..(i * block + u + 1) * modes]
-                        .copy_from_slice(w);
-                }
-            }
-        }
+        let near_weights = lags_by_output_mode(weights, modes, last_lag, block);
         FarLags {
             near_weights,
             block_a: vec![0.0; block * modes],
@@ -279,32 +304,22 @@ impl FarLags {
         }
     }
 
-    /// The far part for the block starting at step `start` = mB: for r = 0 … B − 1,
-    /// Σ_{j < mB} W_{mB+r−j} a_j (lags ≤ J), the outputs J + r of W ⊛ x with x_s = a_{mB−J+s}.
-    fn refresh(
-        &mut self,
-        ring: &[f64],
-        ring_len: usize,
-        modes: usize,
-        last_lag: usize,
-        start: usize,
-    ) {
+    /// The far part for the block starting at step mB, from `window` = a_{mB−J} … a_{mB−1}
+    /// (fewer before step J): for r = 0 … B − 1, Σ_{j < mB} W_{mB+r−j} a_j (lags ≤ J), the
+    /// outputs J + r of W ⊛ x with x_s = a_{mB−J+s}.
+    fn refresh(&mut self, window: &[f64], modes: usize, last_lag: usize) {
         let size = self.size;
-        // x_s = a_{start − J + s} for s < J, zero before t = 0 and past J (the padding).
-        let first = start.saturating_sub(last_lag);
-        let offset = first + last_lag - start;
+        // x_s for s < J, zero before t = 0 and past J (the padding).
+        let offset = last_lag - window.len() / modes;
         // Two real inputs per complex transform, separated by the conjugate symmetry.
         for p in 0..modes.div_ceil(2) {
             let (i1, i2) = (2 * p, 2 * p + 1);
             self.buffer.fill(Complex::new(0.0, 0.0));
-            let mut slot = first % ring_len;
-            for x in &mut self.buffer[offset..last_lag] {
-                let a = &ring[slot * modes..(slot + 1) * modes];
+            for (x, a) in self.buffer[offset..last_lag]
+                .iter_mut()
+                .zip(window.chunks_exact(modes))
+            {
                 *x = Complex::new(a[i1], if i2 < modes { a[i2] } else { 0.0 });
-                slot += 1;
-                if slot == ring_len {
-                    slot = 0;
-                }
             }
             self.forward
                 .process_with_scratch(&mut self.buffer, &mut self.scratch);

@@ -22,8 +22,10 @@
 //! Richardson extrapolation, whose error is O(h³) (measured); a third grid, N/4, estimates it.
 //! The finest grid has 44 cells per half-wave of the highest mode, which puts the extrapolated
 //! diagonal within 1.8e-5 of a grid twice as fine for the paper's 144-mode plates (estimate
-//! 2.0e-5), in 0.17 s for the three grids (release build, one core): the correlations of the
-//! separable shape samples go through the FFT (`rustfft`).
+//! 2.0e-5), in about 0.15 s for the three grids (release build, one core; about 0.09 s for a
+//! second plate of the same cell counts, whose kernel quadrant is kept): the correlations of the
+//! separable shape samples go through the FFT (`rustfft`), and the kernel pass of all factor
+//! pairs is one matrix product.
 
 use crate::model::basis::{Basis, Mode, Support};
 use crate::model::fluid::Fluid;
@@ -33,6 +35,7 @@ use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use std::collections::HashMap;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Cells per half-wave of the highest mode on the finest grid.
 pub const CELLS_PER_HALF_WAVE: usize = 44;
@@ -69,19 +72,44 @@ impl ModalAddedMass {
 /// ∫∫ dx dy / r over [x1, x2] × [y1, y2] (no corner on a negative axis: the cells are offset by
 /// half a cell).
 fn antiderivative(x: f64, y: f64) -> f64 {
-    let r = x.hypot(y);
+    // The corners lie within a few thousand cells of the origin: x² + y² cannot overflow.
+    let r = (x * x + y * y).sqrt();
     x * (y + r).ln() + y * (x + r).ln()
 }
 
+/// Kernel quadrants of at most this many cells are kept for the process (8 bytes a cell: the
+/// 1012 × 1012 grid of the paper's 144-mode plates is 8 MB); larger ones are computed each time.
+const KEPT_QUADRANT_CELLS: usize = 1 << 21;
+
 /// K(d, e) = ∫∫ 1/r over the cell whose centre is (d·hx, e·hy) from the field point, d, e ≥ 0,
-/// row-major (d·ny + e).
+/// row-major (d·ny + e), divided by hy: the integral scales with the cell (K(λhx, λhy) =
+/// λ·K(hx, hy)), so one quadrant serves every plate of the same cell counts and aspect
+/// (Table 3's plates of both a/h), and the last few are kept.
+fn unit_kernel_quadrant(nx: usize, ny: usize, hx: f64, hy: f64) -> Arc<Vec<f64>> {
+    let aspect = hx / hy;
+    let compute = || Arc::new(kernel_quadrant(nx, ny, aspect, 1.0));
+    if nx * ny > KEPT_QUADRANT_CELLS {
+        return compute();
+    }
+    static KEPT: Recent<(usize, usize, u64), Arc<Vec<f64>>> = Recent::new(3);
+    KEPT.get_or_compute((nx, ny, aspect.to_bits()), compute)
+}
+
+/// K(d, e) for cells hx × hy, row-major (d·ny + e) \[m\].
 fn kernel_quadrant(nx: usize, ny: usize, hx: f64, hy: f64) -> Vec<f64> {
-    // The antiderivative on the (nx + 1) × (ny + 1) grid of cell corners.
+    // The antiderivative on the (nx + 1) × (ny + 1) grid of cell corners; on square cells it is
+    // symmetric, and half of it is computed.
     let corner = |i: usize, j: usize| antiderivative((i as f64 - 0.5) * hx, (j as f64 - 0.5) * hy);
+    let symmetric = nx == ny && hx == hy;
     let mut f = vec![0.0; (nx + 1) * (ny + 1)];
     for i in 0..=nx {
-        for j in 0..=ny {
-            f[i * (ny + 1) + j] = corner(i, j);
+        let first = if symmetric { i } else { 0 };
+        for j in first..=ny {
+            let v = corner(i, j);
+            f[i * (ny + 1) + j] = v;
+            if symmetric {
+                f[j * (ny + 1) + i] = v;
+            }
         }
     }
     let at = |i: usize, j: usize| f[i * (ny + 1) + j];
@@ -202,7 +230,7 @@ fn separable_entries_kg(
 ) -> Vec<f64> {
     let (nx, ny) = (x_shapes[0].len(), y_shapes[0].len());
     let (hx, hy) = (length_x_m / nx as f64, length_y_m / ny as f64);
-    let kernel = kernel_quadrant(nx, ny, hx, hy);
+    let kernel = unit_kernel_quadrant(nx, ny, hx, hy);
     let key = |a: usize, b: usize| (a.min(b), a.max(b));
     let (cx, cy) = (Correlator::new(x_shapes), Correlator::new(y_shapes));
     let mut sx: HashMap<(usize, usize), Vec<f64>> = HashMap::new();
@@ -212,25 +240,27 @@ fn separable_entries_kg(
         sx.entry(key(a, c)).or_insert_with(|| cx.folded(a, c));
         sy.entry(key(b, d)).or_insert_with(|| cy.folded(b, d));
     }
-    // T_{a c}(e) = Σ_d S^x_{a c}(d) K(d, e), one pass over the kernel per pair of x factors.
-    let mut t: HashMap<(usize, usize), Vec<f64>> = HashMap::new();
-    for (pair, s) in &sx {
-        let mut row = vec![0.0; ny];
-        for (d, sd) in s.iter().enumerate() {
-            let k = &kernel[d * ny..(d + 1) * ny];
-            for (r, kv) in row.iter_mut().zip(k) {
-                *r += sd * kv;
-            }
-        }
-        t.insert(*pair, row);
-    }
-    let scale = fluid.density_kg_per_m3 * hx * hy / (2.0 * PI);
+    // T_{a c}(e) = Σ_d S^x_{a c}(d) K(d, e) for every pair of x factors: one matrix product
+    // (pairs × nx)·(nx × ny), taken as Tᵀ = Kᵀ·Sᵀ on the column-major views of the row-major
+    // kernel and of the pairs' correlations laid side by side.
+    let x_pairs: Vec<(usize, usize)> = sx.keys().copied().collect();
+    let stacked: Vec<f64> = x_pairs.iter().flat_map(|p| sx[p].iter().copied()).collect();
+    let kernel_t = nalgebra::DMatrixView::from_slice(&kernel, ny, nx);
+    let s_t = nalgebra::DMatrixView::from_slice(&stacked, nx, x_pairs.len());
+    let product = kernel_t * s_t;
+    let t: HashMap<(usize, usize), &[f64]> = x_pairs
+        .iter()
+        .enumerate()
+        .map(|(p, pair)| (*pair, &product.as_slice()[p * ny..(p + 1) * ny]))
+        .collect();
+    // The unit quadrant's hy back in.
+    let scale = fluid.density_kg_per_m3 * hx * hy * hy / (2.0 * PI);
     entries
         .iter()
         .map(|&(i, j)| {
             let (a, b) = modes[i];
             let (c, d) = modes[j];
-            let row = &t[&key(a, c)];
+            let row = t[&key(a, c)];
             let s = &sy[&key(b, d)];
             scale * row.iter().zip(s).map(|(x, y)| x * y).sum::<f64>()
         })

@@ -178,7 +178,7 @@ impl RetardedSystem {
     /// The response at the output point over `steps` steps of the kernel's Δt. Newmark's
     /// average-acceleration rule (trapezoidal in v and w) with the trapezoidal convolution:
     /// the τ = 0 weight is diagonal, so each step solves one linear equation per mode for q̈_i;
-    /// second order in Δt. The accelerations of the last J steps are kept (a ring).
+    /// second order in Δt. The accelerations of the last J steps are kept ([`MemorySum`]).
     pub fn response(
         &self,
         wave: &crate::model::incident::IncidentWave,

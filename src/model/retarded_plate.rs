@@ -25,16 +25,28 @@ use crate::model::quadrature::{Reference, composite};
 use crate::model::recent::Recent;
 use crate::model::retarded::{DiscreteKernel, RetardedSystem};
 use nalgebra::DMatrix;
-use std::collections::HashMap;
 use std::f64::consts::PI;
 
 /// Most odd modes per direction with exact acoustics: 36 modes, whose 666 kernel pairs cost
 /// 1296 multiply–adds per kernel point and step (the deflection converges by M = 3, Sec. 4.3).
 pub const MAX_MODES_PER_DIRECTION: u32 = 6;
 
-/// C_{mm′}(u) = ∫ X_m(x) X_m′(x − u) dx over the overlap, X_m(x) = sin(mπx/L), for 0 ≤ u ≤ L \[m\].
-fn correlation(m: u32, m2: u32, length_m: f64, u: f64) -> f64 {
+/// sin(kπu/L) and cos(kπu/L) for k = 0 … `sines.len()` − 1, by powers of e^{iπu/L} (two
+/// transcendental calls for all k; the error grows as k·ε).
+fn harmonics(length_m: f64, u: f64, sines: &mut [f64], cosines: &mut [f64]) {
+    let (s1, c1) = (PI * u / length_m).sin_cos();
+    let (mut s, mut c) = (0.0, 1.0);
+    for (sk, ck) in sines.iter_mut().zip(cosines.iter_mut()) {
+        (*sk, *ck) = (s, c);
+        (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+    }
+}
+
+/// C_{mm′}(u) = ∫ X_m(x) X_m′(x − u) dx over the overlap, X_m(x) = sin(mπx/L), for 0 ≤ u ≤ L \[m\],
+/// from `sines`/`cosines` = [`harmonics`] at u.
+fn correlation_from(m: u32, m2: u32, length_m: f64, u: f64, sines: &[f64], cosines: &[f64]) -> f64 {
     let (alpha, beta) = (m as f64 * PI / length_m, m2 as f64 * PI / length_m);
+    let (sin_alpha_u, sin_beta_u) = (sines[m as usize], sines[m2 as usize]);
     // ∫_u^L sin(αx) sin(β(x − u)) dx = ½∫ cos((α − β)x + βu) dx − ½∫ cos((α + β)x − βu) dx,
     // with (α ± β)L = (m ± m′)π.
     let sign_minus = if (m + m2).is_multiple_of(2) {
@@ -43,20 +55,84 @@ fn correlation(m: u32, m2: u32, length_m: f64, u: f64) -> f64 {
         -1.0
     };
     let first = if m == m2 {
-        0.5 * (length_m - u) * (beta * u).cos()
+        0.5 * (length_m - u) * cosines[m2 as usize]
     } else {
-        0.5 * (sign_minus * (beta * u).sin() - (alpha * u).sin()) / (alpha - beta)
+        0.5 * (sign_minus * sin_beta_u - sin_alpha_u) / (alpha - beta)
     };
-    let second = 0.5 * (-sign_minus * (beta * u).sin() - (alpha * u).sin()) / (alpha + beta);
+    let second = 0.5 * (-sign_minus * sin_beta_u - sin_alpha_u) / (alpha + beta);
     first - second
 }
 
 /// E_{mm′}(u) = C_{mm′}(u) + C_{mm′}(−u) = C_{mm′}(u) + C_{m′m}(u) for 0 ≤ u ≤ L, 0 beyond \[m\].
-fn even_correlation(m: u32, m2: u32, length_m: f64, u: f64) -> f64 {
+fn even_correlation_from(
+    m: u32,
+    m2: u32,
+    length_m: f64,
+    u: f64,
+    sines: &[f64],
+    cosines: &[f64],
+) -> f64 {
     if u >= length_m {
         return 0.0;
     }
-    correlation(m, m2, length_m, u) + correlation(m2, m, length_m, u)
+    correlation_from(m, m2, length_m, u, sines, cosines)
+        + correlation_from(m2, m, length_m, u, sines, cosines)
+}
+
+/// The distinct unordered index pairs of one direction among the mode pairs (i ≤ j), and where
+/// each mode pair finds its own.
+struct DirectionPairs {
+    pairs: Vec<(u32, u32)>,
+    /// `of[i·N + j]`: the index into `pairs` of (mode i, mode j).
+    of: Vec<usize>,
+    /// Harmonics needed: 0 … the largest index.
+    harmonics: usize,
+}
+
+impl DirectionPairs {
+    fn new(n: usize, index: impl Fn(usize) -> u32) -> DirectionPairs {
+        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        let mut of = vec![0; n * n];
+        for i in 0..n {
+            for j in i..n {
+                let (p, q) = (index(i), index(j));
+                let key = (p.min(q), p.max(q));
+                let at = pairs.iter().position(|&k| k == key).unwrap_or_else(|| {
+                    pairs.push(key);
+                    pairs.len() - 1
+                });
+                of[i * n + j] = at;
+                of[j * n + i] = at;
+            }
+        }
+        let harmonics = (0..n).map(&index).max().unwrap_or(0) as usize + 1;
+        DirectionPairs {
+            pairs,
+            of,
+            harmonics,
+        }
+    }
+
+    /// E of every pair at u = `coordinate`(node) for each node, `[pair·nodes + node]`.
+    fn even_correlations(
+        &self,
+        length_m: f64,
+        coordinates: impl Iterator<Item = f64>,
+        nodes: usize,
+    ) -> Vec<f64> {
+        let mut e = vec![0.0; self.pairs.len() * nodes];
+        let (mut sines, mut cosines) = (vec![0.0; self.harmonics], vec![0.0; self.harmonics]);
+        for (k, u) in coordinates.enumerate() {
+            if u >= length_m {
+                continue;
+            }
+            harmonics(length_m, u, &mut sines, &mut cosines);
+            for (p, &(m, m2)) in self.pairs.iter().enumerate() {
+                e[p * nodes + k] = even_correlation_from(m, m2, length_m, u, &sines, &cosines);
+            }
+        }
+        e
+    }
 }
 
 /// The modal retarded kernels of a set of plate modes.
@@ -114,28 +190,20 @@ impl ModalKernels {
         // d/dθ (αu + βv) = r(−α sin θ + β cos θ): at most r·√(α² + β²), for both factors.
         let span = 2.0 * r_m * kx.hypot(ky) * (hi - lo);
         let rule = composite(&self.reference, lo, hi, Self::panels(span, panel_scale));
-        let mut ex: HashMap<(u32, u32), Vec<f64>> = HashMap::new();
-        let mut ey: HashMap<(u32, u32), Vec<f64>> = HashMap::new();
+        let nodes = rule.nodes.len();
+        let x = DirectionPairs::new(n, |i| self.modes[i].m);
+        let y = DirectionPairs::new(n, |i| self.modes[i].n);
+        let ex = x.even_correlations(a, rule.nodes.iter().map(|t| r_m * t.cos()), nodes);
+        let ey = y.even_correlations(b, rule.nodes.iter().map(|t| r_m * t.sin()), nodes);
         for i in 0..n {
             for j in i..n {
-                let (p, q) = (self.modes[i], self.modes[j]);
-                let xs = ex.entry((p.m.min(q.m), p.m.max(q.m))).or_insert_with(|| {
-                    rule.nodes
-                        .iter()
-                        .map(|t| even_correlation(p.m, q.m, a, r_m * t.cos()))
-                        .collect()
-                });
-                let ys = ey.entry((p.n.min(q.n), p.n.max(q.n))).or_insert_with(|| {
-                    rule.nodes
-                        .iter()
-                        .map(|t| even_correlation(p.n, q.n, b, r_m * t.sin()))
-                        .collect()
-                });
+                let (px, py) = (x.of[i * n + j], y.of[i * n + j]);
                 let value: f64 = rule
                     .weights
                     .iter()
-                    .zip(xs.iter().zip(ys.iter()))
-                    .map(|(w, (x, y))| w * x * y)
+                    .zip(&ex[px * nodes..(px + 1) * nodes])
+                    .zip(&ey[py * nodes..(py + 1) * nodes])
+                    .map(|((w, x), y)| w * x * y)
                     .sum();
                 theta[i * n + j] = value;
                 theta[j * n + i] = value;
@@ -300,7 +368,9 @@ mod tests {
                         w * (l - u) / 2.0 * sx(xx) * sy(xx - u)
                     })
                     .sum();
-                let c = correlation(m, m2, l, u);
+                let (mut sines, mut cosines) = ([0.0; 8], [0.0; 8]);
+                harmonics(l, u, &mut sines, &mut cosines);
+                let c = correlation_from(m, m2, l, u, &sines, &cosines);
                 assert!((c - q).abs() < 1e-14, "({m}, {m2}) u = {u}: {c} vs {q}");
             }
         }

@@ -63,6 +63,55 @@ struct Term {
     n: u32,
 }
 
+/// The terms of one strain component (all of the same factors fx, fy) grouped by where their
+/// integrals with another term can be non-zero: ∫ f_m g_p is zero unless m = p for like factors
+/// (sin·sin, cos·cos) and unless m + p is odd for unlike ones ([`integral`]).
+struct TermIndex {
+    fx: Factor,
+    fy: Factor,
+    /// Term positions by m, by n, and by the parities of (m, n), each in order.
+    by_m: Vec<Vec<usize>>,
+    by_n: Vec<Vec<usize>>,
+    by_parity: [Vec<usize>; 4],
+}
+
+impl TermIndex {
+    fn new(terms: &[Term]) -> TermIndex {
+        let top_m = terms.iter().map(|t| t.m).max().unwrap_or(0) as usize;
+        let top_n = terms.iter().map(|t| t.n).max().unwrap_or(0) as usize;
+        let mut index = TermIndex {
+            fx: terms.first().map_or(Factor::Sin, |t| t.fx),
+            fy: terms.first().map_or(Factor::Sin, |t| t.fy),
+            by_m: vec![Vec::new(); top_m + 1],
+            by_n: vec![Vec::new(); top_n + 1],
+            by_parity: Default::default(),
+        };
+        for (at, t) in terms.iter().enumerate() {
+            assert!(
+                t.fx == index.fx && t.fy == index.fy,
+                "a strain component's terms share their factors"
+            );
+            index.by_m[t.m as usize].push(at);
+            index.by_n[t.n as usize].push(at);
+            index.by_parity[(t.m % 2 * 2 + t.n % 2) as usize].push(at);
+        }
+        index
+    }
+
+    /// The terms whose integrals with `t` may be non-zero (a superset: like factors in x narrow
+    /// to one m, else like factors in y to one n, else unlike factors in both to one parity
+    /// class).
+    fn partners(&self, t: &Term) -> &[usize] {
+        if t.fx == self.fx {
+            self.by_m.get(t.m as usize).map_or(&[], |v| v.as_slice())
+        } else if t.fy == self.fy {
+            self.by_n.get(t.n as usize).map_or(&[], |v| v.as_slice())
+        } else {
+            &self.by_parity[((1 - t.m % 2) * 2 + (1 - t.n % 2)) as usize]
+        }
+    }
+}
+
 /// The Ritz model: the basis and the assembled stiffness.
 pub struct RitzPlate {
     /// (m, n) of each w term, in order.
@@ -166,6 +215,7 @@ impl RitzPlate {
             [0.0, 0.0, 0.0, s.a55_n_per_m, 0.0],
             [0.0, 0.0, 0.0, 0.0, s.a44_n_per_m],
         ];
+        let indexes: Vec<TermIndex> = components.iter().map(|c| TermIndex::new(c)).collect();
         let mut k = DMatrix::<f64>::zeros(count + rotations, count + rotations);
         for (i, ci) in components.iter().enumerate() {
             for (j, cj) in components.iter().enumerate() {
@@ -173,7 +223,10 @@ impl RitzPlate {
                     continue;
                 }
                 for ti in ci.iter() {
-                    for tj in cj.iter() {
+                    // Only the terms of cj whose two integrals with ti can be non-zero, in
+                    // their order (the same sum, term for term).
+                    for &at in indexes[j].partners(ti) {
+                        let tj = &cj[at];
                         let ix = integral(ti.fx, ti.m, tj.fx, tj.m, a);
                         if ix == 0.0 {
                             continue;
