@@ -759,11 +759,7 @@ fn summary_lines(
     summary: &simulate::RunSummary,
 ) -> Vec<String> {
     use undex_daa::model::daa1::Structure;
-    let over = if summary.peak_on_every_step {
-        format!("over all {} time steps", summary.steps)
-    } else {
-        format!("over the {} output samples", summary.samples)
-    };
+    let over = format!("over all {} time steps", summary.steps);
     let mut lines = vec![format!(
         "peak |w| = {} m at t = {} s ({over})",
         sig(summary.peak_abs_deflection_m, 4),

@@ -218,21 +218,19 @@ pub const INTERVALS_PER_PERIOD: f64 = 64.0;
 /// so its stepping need not follow `output_every`. The exact scheme without cavitation steps
 /// from output to output and refines the peak on the Δt grid (`simulate`'s output interval), at
 /// [`INTERVALS_PER_PERIOD`] intervals per in-air fundamental period whatever the scenario's
-/// `output_every`; NSFD and RK4 take their peak over the outputs, so they output at every step
-/// (the peak over the Δt grid).
+/// `output_every`; the other runs step at Δt and take their peak over every step whatever the
+/// output interval, so they output once, at the end.
 pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
     let solver = &inputs.solver;
-    if solver.scheme != crate::schemes::Scheme::Exact {
+    let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s).max(1);
+    if solver.scheme != crate::schemes::Scheme::Exact || solver.cavitation {
         return SweepInputs {
             solver: Solver {
-                output_every: 1,
+                output_every: steps,
                 ..*solver
             },
             ..inputs.clone()
         };
-    }
-    if solver.cavitation {
-        return inputs.clone();
     }
     // In air, ω² = K_mn/ms (Eq. (18)); the slowest of the scenario's modes.
     let slowest = crate::model::basis::odd_modes(inputs.modes_per_direction)
@@ -242,7 +240,6 @@ pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
         })
         .fold(f64::INFINITY, f64::min);
     let period_s = 2.0 * std::f64::consts::PI / slowest;
-    let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s).max(1);
     let every = (period_s / INTERVALS_PER_PERIOD / solver.time_step_s).floor();
     let every = if every.is_finite() { every as u64 } else { 1 }.clamp(1, steps);
     SweepInputs {

@@ -85,9 +85,23 @@ pub struct Blocked {
     probe_load: f64,
     /// Sum only the deflection φW at outputs ([`Blocked::deflection_only`]).
     deflection_only: bool,
+    /// Also sum φW at every step ([`Blocked::with_step_deflections`]).
+    step_deflections: bool,
     /// The lane accumulators of a block's outputs, kept between blocks.
     accumulator: Vec<f64>,
+    /// The lane rows of φW of a sub-block's steps, kept between blocks.
+    step_rows: Vec<f64>,
+    /// Σ φW of every step of the last block (with `step_deflections`).
+    last_step_deflections: Vec<f64>,
 }
+
+/// Steps per sub-block when φW is summed at every step: their lane rows (256 × 8 f64, 16 kB)
+/// stay in the L1 cache across the groups.
+const STEPS_PER_SUBBLOCK_WITH_STEP_DEFLECTIONS: usize = 256;
+
+/// Lanes of a per-step φW row: each adds a group's lanes l and l + 8 (one AVX-512 vector, so
+/// one store a step).
+pub const HALF_GROUP: usize = GROUP / 2;
 
 /// The incident load of one block of steps t_n, n = n0 … n0 + len − 1: Pi(t_n) for n0 … n0 +
 /// len (the last one for the output at the block's end) and, for NSFD, Ṗi(t_n).
@@ -150,7 +164,10 @@ impl Blocked {
             inv_ms,
             probe_load: 0.0,
             deflection_only: false,
+            step_deflections: false,
             accumulator: Vec::new(),
+            step_rows: Vec::new(),
+            last_step_deflections: Vec::new(),
         };
         blocked.probe_load = blocked.sum_probe_load();
         blocked
@@ -171,6 +188,22 @@ impl Blocked {
     pub fn deflection_only(mut self) -> Blocked {
         self.deflection_only = true;
         self
+    }
+
+    /// The same modes, also summing the probe deflection φW at every step of a block
+    /// ([`Blocked::step_deflections`]), for the peak |w| on the Δt grid whatever the output
+    /// interval. The lanes are paired before the groups are added (one vector store a step,
+    /// not two), so at an output step the sum equals the output's W to rounding, not to the
+    /// bit; it is the same on every instruction set.
+    pub fn with_step_deflections(mut self) -> Blocked {
+        self.step_deflections = true;
+        self
+    }
+
+    /// Σ φW of each step of the last [`Blocked::advance`] (the instant after each step, in
+    /// order), with [`Blocked::with_step_deflections`]; empty otherwise.
+    pub fn step_deflections(&self) -> &[f64] {
+        &self.last_step_deflections
     }
 
     pub fn groups(&self) -> usize {
@@ -199,7 +232,10 @@ impl Blocked {
                     inv_ms: self.inv_ms,
                     probe_load: 0.0,
                     deflection_only: self.deflection_only,
+                    step_deflections: self.step_deflections,
                     accumulator: Vec::new(),
+                    step_rows: Vec::new(),
+                    last_step_deflections: Vec::new(),
                 };
                 part.probe_load = part.sum_probe_load();
                 part
@@ -253,6 +289,7 @@ impl Blocked {
         first_output: usize,
         every: usize,
         acc: &mut [f64],
+        step_rows: &mut [f64],
     ) {
         let (nc, ns) = (this.kind.coefficients(), this.kind.states());
         for (local, st) in state.chunks_exact_mut(ns * GROUP).enumerate() {
@@ -270,7 +307,7 @@ impl Blocked {
                 first_group: local == 0,
                 deflection_only: this.deflection_only,
             };
-            kernels::run(this.kind == Kind::Nsfd, &args, st, acc);
+            kernels::run(this.kind == Kind::Nsfd, &args, st, acc, step_rows);
         }
     }
 
@@ -298,7 +335,14 @@ impl Blocked {
         let mut state = std::mem::take(&mut self.state);
         // Sub-blocks of OUTPUTS_PER_SUBBLOCK outputs, every group through one before the next:
         // their accumulator rows (20 kB) stay in the L1 cache across the groups.
-        let length = (OUTPUTS_PER_SUBBLOCK * every).max(1);
+        let mut length = (OUTPUTS_PER_SUBBLOCK * every).max(1);
+        let mut step_rows = std::mem::take(&mut self.step_rows);
+        let mut step_sums = std::mem::take(&mut self.last_step_deflections);
+        step_sums.clear();
+        if self.step_deflections {
+            length = length.min(STEPS_PER_SUBBLOCK_WITH_STEP_DEFLECTIONS);
+            step_rows.resize(length * HALF_GROUP, 0.0);
+        }
         let mut s0 = 0;
         while s0 < steps {
             let s1 = (s0 + length).min(steps);
@@ -324,10 +368,20 @@ impl Blocked {
                 local_first,
                 every,
                 &mut acc[(i0 * row).min(outputs * row)..],
+                &mut step_rows,
             );
+            if self.step_deflections {
+                step_sums.extend(
+                    step_rows[..(s1 - s0) * HALF_GROUP]
+                        .chunks_exact(HALF_GROUP)
+                        .map(half_lane_sum),
+                );
+            }
             s0 = s1;
         }
         self.state = state;
+        self.step_rows = step_rows;
+        self.last_step_deflections = step_sums;
         let sums = (0..outputs)
             .map(|o| {
                 let mut out = [0.0; OUTPUT_TERMS];
@@ -353,6 +407,11 @@ impl Blocked {
 /// dependency chains, the same on every CPU.
 fn lane_sum(lanes: &[f64]) -> f64 {
     let half: [f64; 8] = std::array::from_fn(|i| lanes[i] + lanes[i + 8]);
+    half_lane_sum(&half)
+}
+
+/// The sum of [`HALF_GROUP`] lanes in [`lane_sum`]'s order after its first stage.
+fn half_lane_sum(half: &[f64]) -> f64 {
     let quarter: [f64; 4] = std::array::from_fn(|i| half[i] + half[i + 4]);
     (quarter[0] + quarter[2]) + (quarter[1] + quarter[3])
 }
@@ -377,7 +436,7 @@ pub struct GroupArgs<'a> {
 mod kernels {
     //! The group kernels, generic over a vector of lanes ([`Lanes`]); the widest the CPU has is
     //! picked at run time.
-    use super::{A, ENERGY, GROUP, GroupArgs, OUTPUT_TERMS, P, V, W};
+    use super::{A, ENERGY, GROUP, GroupArgs, HALF_GROUP, OUTPUT_TERMS, P, V, W};
 
     /// A vector of `L` f64 lanes: loads, stores, splats, and lane-wise ×, +, −.
     pub trait Lanes: Copy {
@@ -483,48 +542,85 @@ mod kernels {
         );
 
         #[target_feature(enable = "avx512f")]
-        pub unsafe fn run_avx512(
+        pub unsafe fn run_avx512<const STEPS: bool>(
             nsfd: bool,
             a: &super::GroupArgs,
             st: &mut [f64],
             acc: &mut [f64],
+            step_rows: &mut [f64],
         ) {
-            unsafe { super::run_lanes::<__m512d, 2>(nsfd, a, st, acc) }
+            unsafe { super::run_lanes::<__m512d, 2, STEPS>(nsfd, a, st, acc, step_rows) }
         }
 
         #[target_feature(enable = "avx2")]
-        pub unsafe fn run_avx2(nsfd: bool, a: &super::GroupArgs, st: &mut [f64], acc: &mut [f64]) {
-            unsafe { super::run_lanes::<__m256d, 4>(nsfd, a, st, acc) }
+        pub unsafe fn run_avx2<const STEPS: bool>(
+            nsfd: bool,
+            a: &super::GroupArgs,
+            st: &mut [f64],
+            acc: &mut [f64],
+            step_rows: &mut [f64],
+        ) {
+            unsafe { super::run_lanes::<__m256d, 4, STEPS>(nsfd, a, st, acc, step_rows) }
         }
     }
 
     /// One group through one block, on the widest vectors the CPU has.
-    pub fn run(nsfd: bool, args: &GroupArgs, st: &mut [f64], acc: &mut [f64]) {
+    ///
+    /// With `step_rows` non-empty, each step's φW lanes are also written (first group) or added
+    /// to its row of `step_rows` (one row of [`HALF_GROUP`] lanes per step).
+    pub fn run(
+        nsfd: bool,
+        args: &GroupArgs,
+        st: &mut [f64],
+        acc: &mut [f64],
+        step_rows: &mut [f64],
+    ) {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the CPU has AVX-512F; the slices hold a whole group (checked below).
-                return unsafe { x86::run_avx512(nsfd, args, st, acc) };
+                return unsafe {
+                    if step_rows.is_empty() {
+                        x86::run_avx512::<false>(nsfd, args, st, acc, step_rows)
+                    } else {
+                        x86::run_avx512::<true>(nsfd, args, st, acc, step_rows)
+                    }
+                };
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU has AVX2.
-                return unsafe { x86::run_avx2(nsfd, args, st, acc) };
+                return unsafe {
+                    if step_rows.is_empty() {
+                        x86::run_avx2::<false>(nsfd, args, st, acc, step_rows)
+                    } else {
+                        x86::run_avx2::<true>(nsfd, args, st, acc, step_rows)
+                    }
+                };
             }
         }
         // SAFETY: plain scalar loads and stores within the checked slices.
-        unsafe { run_lanes::<f64, GROUP>(nsfd, args, st, acc) }
+        unsafe {
+            if step_rows.is_empty() {
+                run_lanes::<f64, GROUP, false>(nsfd, args, st, acc, step_rows)
+            } else {
+                run_lanes::<f64, GROUP, true>(nsfd, args, st, acc, step_rows)
+            }
+        }
     }
 
-    /// The kernel: `K` vectors of `T::L` lanes (K·L = [`GROUP`]).
+    /// The kernel: `K` vectors of `T::L` lanes (K·L = [`GROUP`]); with `STEPS`, each step's
+    /// φW lanes also go to its row of `step_rows` (a separate instance: the loops without it
+    /// are unchanged).
     ///
     /// # Safety
     /// The CPU has `T`'s instructions.
     #[inline(always)]
-    pub unsafe fn run_lanes<T: Lanes, const K: usize>(
+    pub unsafe fn run_lanes<T: Lanes, const K: usize, const STEPS: bool>(
         nsfd: bool,
         a: &GroupArgs,
         st: &mut [f64],
         acc: &mut [f64],
+        step_rows: &mut [f64],
     ) {
         assert_eq!(K * T::L, GROUP);
         let (nc, ns) = if nsfd { (9, 4) } else { (12, 3) };
@@ -538,6 +634,7 @@ mod kernels {
         };
         assert!(acc.len() >= outputs * OUTPUT_TERMS * GROUP);
         assert!(!nsfd || a.rate_pa_per_s.len() >= steps);
+        assert!(!STEPS || step_rows.len() >= steps * HALF_GROUP);
         // SAFETY (for every load and store below): the row offsets are within the slices
         // asserted above.
         unsafe {
@@ -545,6 +642,23 @@ mod kernels {
                 |s: &[f64], row: usize, k: usize| T::load(s.as_ptr().add(row * GROUP + k * T::L));
             let weight = |row: usize, k: usize| at(a.weights, row, k);
             let inv = T::splat(a.inv_ms);
+            let rows = step_rows.as_mut_ptr();
+            // φW of step `n` (0-based in the block) into its row of HALF_GROUP lanes: lane l
+            // takes φW of lanes l and l + 8 of the group (vectors k and k + K/2), the same
+            // arithmetic on every instruction set.
+            let step_row = |n: usize, w: &[T; K]| {
+                for k in 0..K / 2 {
+                    let x = weight(0, k)
+                        .mul(w[k])
+                        .add(weight(0, k + K / 2).mul(w[k + K / 2]));
+                    let ptr = rows.add(n * HALF_GROUP + k * T::L);
+                    if a.first_group {
+                        x.store(ptr);
+                    } else {
+                        T::load(ptr).add(x).store(ptr);
+                    }
+                }
+            };
             if nsfd {
                 let c: [[T; 9]; K] =
                     std::array::from_fn(|k| std::array::from_fn(|r| at(a.coef, r, k)));
@@ -552,7 +666,11 @@ mod kernels {
                     std::array::from_fn(|k| std::array::from_fn(|r| at(st, r, k)));
                 let (pressure, rate) = (&a.pressure_pa[..steps], &a.rate_pa_per_s[..steps]);
                 for (o, (start, end)) in segments(steps, a.first_output, a.every).enumerate() {
-                    for (&pi, &dpi) in pressure[start..end].iter().zip(&rate[start..end]) {
+                    for (j, (&pi, &dpi)) in pressure[start..end]
+                        .iter()
+                        .zip(&rate[start..end])
+                        .enumerate()
+                    {
                         let pi = T::splat(pi);
                         let dpi = T::splat(dpi);
                         for k in 0..K {
@@ -565,6 +683,9 @@ mod kernels {
                             let accel_next = g.sub(w2.mul(w0));
                             let p = p0.mul(e).sub(grc.mul(lag)).add(gc.mul(dpi));
                             s[k] = [w, v, p, accel_next];
+                        }
+                        if STEPS {
+                            step_row(start + j, &std::array::from_fn(|k| s[k][0]));
                         }
                     }
                     // Each segment but possibly the last ends on an output step.
@@ -586,7 +707,7 @@ mod kernels {
                     std::array::from_fn(|k| std::array::from_fn(|r| at(st, r, k)));
                 let pressure = &a.pressure_pa[..steps];
                 for (o, (start, end)) in segments(steps, a.first_output, a.every).enumerate() {
-                    for &q in &pressure[start..end] {
+                    for (j, &q) in pressure[start..end].iter().enumerate() {
                         let q = T::splat(q);
                         for k in 0..K {
                             let phi = &c[k];
@@ -608,6 +729,9 @@ mod kernels {
                                 .add(phi[10].mul(p0))
                                 .add(phi[11].mul(q));
                             s[k] = [w, v, p];
+                        }
+                        if STEPS {
+                            step_row(start + j, &std::array::from_fn(|k| s[k][0]));
                         }
                     }
                     if end == a.first_output + o * a.every {
@@ -815,31 +939,89 @@ mod tests {
                 first_group: true,
                 deflection_only: false,
             };
-            let run = |f: &dyn Fn(&mut [f64], &mut [f64])| {
+            // The states, the output rows and (the `true` instances) the per-step φW rows.
+            type Kernel<'k> = &'k dyn Fn(&mut [f64], &mut [f64], &mut [f64]);
+            let run = |f: Kernel, step_rows: bool| {
                 let mut st = blocked.state[..ns * GROUP].to_vec();
                 let mut acc = vec![0.0; steps / 10 * OUTPUT_TERMS * GROUP];
-                f(&mut st, &mut acc);
-                (st, acc)
+                let mut rows = vec![0.0; if step_rows { steps * HALF_GROUP } else { 0 }];
+                f(&mut st, &mut acc, &mut rows);
+                (st, acc, rows)
             };
-            // SAFETY: scalar code runs anywhere.
-            let scalar =
-                run(&|st, acc| unsafe { kernels::run_lanes::<f64, GROUP>(nsfd, &args, st, acc) });
-            #[cfg(target_arch = "x86_64")]
-            {
-                if std::arch::is_x86_feature_detected!("avx2") {
-                    // SAFETY: detected.
-                    let avx2 =
-                        run(&|st, acc| unsafe { kernels::x86::run_avx2(nsfd, &args, st, acc) });
-                    assert_eq!(avx2, scalar, "{scheme:?}: AVX2");
+            for step_rows in [false, true] {
+                // SAFETY: scalar code runs anywhere.
+                let scalar = if step_rows {
+                    run(
+                        &|st, acc, r| unsafe {
+                            kernels::run_lanes::<f64, GROUP, true>(nsfd, &args, st, acc, r)
+                        },
+                        true,
+                    )
+                } else {
+                    run(
+                        &|st, acc, r| unsafe {
+                            kernels::run_lanes::<f64, GROUP, false>(nsfd, &args, st, acc, r)
+                        },
+                        false,
+                    )
+                };
+                #[cfg(target_arch = "x86_64")]
+                {
+                    if std::arch::is_x86_feature_detected!("avx2") {
+                        // SAFETY: detected.
+                        let avx2 = if step_rows {
+                            run(
+                                &|st, acc, r| unsafe {
+                                    kernels::x86::run_avx2::<true>(nsfd, &args, st, acc, r)
+                                },
+                                true,
+                            )
+                        } else {
+                            run(
+                                &|st, acc, r| unsafe {
+                                    kernels::x86::run_avx2::<false>(nsfd, &args, st, acc, r)
+                                },
+                                false,
+                            )
+                        };
+                        assert_eq!(avx2, scalar, "{scheme:?}: AVX2, step rows {step_rows}");
+                    }
+                    if std::arch::is_x86_feature_detected!("avx512f") {
+                        // SAFETY: detected.
+                        let avx512 = if step_rows {
+                            run(
+                                &|st, acc, r| unsafe {
+                                    kernels::x86::run_avx512::<true>(nsfd, &args, st, acc, r)
+                                },
+                                true,
+                            )
+                        } else {
+                            run(
+                                &|st, acc, r| unsafe {
+                                    kernels::x86::run_avx512::<false>(nsfd, &args, st, acc, r)
+                                },
+                                false,
+                            )
+                        };
+                        assert_eq!(avx512, scalar, "{scheme:?}: AVX-512, step rows {step_rows}");
+                    }
                 }
-                if std::arch::is_x86_feature_detected!("avx512f") {
-                    // SAFETY: detected.
-                    let avx512 =
-                        run(&|st, acc| unsafe { kernels::x86::run_avx512(nsfd, &args, st, acc) });
-                    assert_eq!(avx512, scalar, "{scheme:?}: AVX-512");
+                assert!(scalar.0.iter().any(|&x| x != 0.0));
+                if step_rows {
+                    // At each output, the step's row is the output's φW lanes paired (l, l + 8).
+                    for o in 0..steps / 10 {
+                        let step = 10 * (o + 1) - 1;
+                        let out = &scalar.1[o * OUTPUT_TERMS * GROUP + W * GROUP..];
+                        let paired: Vec<f64> =
+                            (0..HALF_GROUP).map(|l| out[l] + out[l + 8]).collect();
+                        assert_eq!(
+                            paired,
+                            scalar.2[step * HALF_GROUP..(step + 1) * HALF_GROUP],
+                            "{scheme:?}: output {o}"
+                        );
+                    }
                 }
             }
-            assert!(scalar.0.iter().any(|&x| x != 0.0));
         }
     }
 }

@@ -19,8 +19,9 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 
 /// What a worker receives per block: the load, the first output step, the output interval.
 type Job = (Arc<BlockLoad>, usize, usize);
-/// What it sends back: its part's output sums and its first non-finite state, if any.
-type Done = (Vec<[f64; OUTPUT_TERMS]>, Option<f64>);
+/// What it sends back: its part's output sums, its per-step probe deflections (empty when every
+/// step is an output) and its first non-finite state, if any.
+type Done = (Vec<[f64; OUTPUT_TERMS]>, Vec<f64>, Option<f64>);
 
 pub(super) fn run(
     system: &ModalSystem,
@@ -31,6 +32,13 @@ pub(super) fn run(
     control: RunControl,
     mut record: impl FnMut(Sample, f64, &mut RunSummary) -> Result<Sample, SimulationError>,
 ) -> Result<RunSummary, SimulationError> {
+    // With outputs less often than every step, the probe deflection of every step too: the
+    // peak |w| is a result over the Δt grid, whatever the output interval.
+    let blocked = if solver.output_every > 1 {
+        blocked.with_step_deflections()
+    } else {
+        blocked
+    };
     // The whole, kept for a run on this thread alone if a worker cannot be started.
     let whole = (control.threads > 1).then(|| blocked.clone());
     let mut parts = blocked.split(control.threads.max(1));
@@ -46,7 +54,11 @@ pub(super) fn run(
                     .spawn_scoped(scope, move || {
                         for (load, first_output, every) in jobs {
                             let sums = part.advance(&load, first_output, every);
-                            if to_main.send((sums, part.first_non_finite())).is_err() {
+                            let steps = part.step_deflections().to_vec();
+                            if to_main
+                                .send((sums, steps, part.first_non_finite()))
+                                .is_err()
+                            {
                                 break;
                             }
                         }
@@ -131,13 +143,18 @@ fn run_blocks(
                 .map_err(|_| lost())?;
         }
         let mut outputs = first.advance(&load, first_output, every as usize);
+        let mut step_w = first.step_deflections().to_vec();
         let mut non_finite = first.first_non_finite();
         for (_, from_worker) in workers {
-            let (sums, bad) = from_worker.recv().map_err(|_| lost())?;
+            let (sums, steps, bad) = from_worker.recv().map_err(|_| lost())?;
             for (total, part) in outputs.iter_mut().zip(&sums) {
                 for (t, p) in total.iter_mut().zip(part) {
                     *t += p;
                 }
+            }
+            // In part order, as the outputs: at an output step the same bits as its W.
+            for (t, p) in step_w.iter_mut().zip(&steps) {
+                *t += p;
             }
             non_finite = non_finite.or(bad);
         }
@@ -147,6 +164,20 @@ fn run_blocks(
                 value,
                 t_s: t_end,
             });
+        }
+        // The peak over the block's steps (the outputs' own deflections are among them).
+        for (j, w) in step_w.iter().enumerate() {
+            if !w.is_finite() {
+                return Err(SimulationError::Diverged {
+                    quantity: "the deflection",
+                    value: *w,
+                    t_s: (n0 + j as u64 + 1) as f64 * dt,
+                });
+            }
+            if w.abs() > summary.peak_abs_deflection_m {
+                summary.peak_abs_deflection_m = w.abs();
+                summary.peak_time_s = (n0 + j as u64 + 1) as f64 * dt;
+            }
         }
         for (i, o) in outputs.iter().enumerate() {
             let n = n0 + (first_output + i * every as usize) as u64;

@@ -103,14 +103,6 @@ pub enum SimulationError {
         value: f64,
         t_s: f64,
     },
-    #[error(
-        "solver.output_every = {output_every} is more than the run's {steps} steps: with scheme = \"{scheme}\" the peak is taken over the output samples, and there would be none after t = 0; lower solver.output_every (or use scheme = \"exact\", whose peak is over every step)"
-    )]
-    NoOutput {
-        output_every: u64,
-        steps: u64,
-        scheme: &'static str,
-    },
     #[error("interrupted at t = {t_s} s: no result is written")]
     Interrupted { t_s: f64 },
     #[error("writing the output")]
@@ -164,12 +156,11 @@ enum Observed<'a> {
 /// What a run reports besides its samples.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunSummary {
-    /// Largest |w| \[m\] and its time \[s\]: over every step when `peak_on_every_step`
-    /// (output at every step, or the exact scheme's refinement between outputs), else over
-    /// the output samples.
+    /// Largest |w| \[m\] and its time \[s\] on the Δt grid, whatever the output interval: every
+    /// step's probe deflection is looked at (the exact scheme stepping from output to output
+    /// re-steps at Δt the intervals that may hold it, [`run_exact_at_output_interval`]).
     pub peak_abs_deflection_m: f64,
     pub peak_time_s: f64,
-    pub peak_on_every_step: bool,
     /// Largest Σ e_k W_k² over the output samples \[J for a plate, J/m² for the rigid plate\].
     pub peak_strain_energy: f64,
     /// Time of the first step at which cavitation clamped the pressure, if any.
@@ -179,18 +170,11 @@ pub struct RunSummary {
 }
 
 impl RunSummary {
-    /// Whether the peak |w| lies on the last instant the run looked at (its last step, or its
-    /// last output when the peak is over the outputs): the maximum may then come after the
+    /// Whether the peak |w| lies on the run's last step: the maximum may then come after the
     /// run's end.
     pub fn peak_at_end(&self, solver: &Solver) -> bool {
         let dt = solver.time_step_s;
-        let last_step = if self.peak_on_every_step {
-            self.steps
-        } else {
-            let every = solver.output_every.max(1);
-            self.steps / every * every
-        };
-        self.peak_abs_deflection_m > 0.0 && self.peak_time_s >= (last_step as f64 - 0.5) * dt
+        self.peak_abs_deflection_m > 0.0 && self.peak_time_s >= (self.steps as f64 - 0.5) * dt
     }
 }
 
@@ -258,15 +242,6 @@ pub fn check_run(system: &ModalSystem, solver: &Solver) -> Result<u64, Simulatio
         });
     }
     let steps = step_count(solver.time_step_s, solver.duration_s);
-    if solver.output_every > steps && !at_output_interval(solver) {
-        // The peak of these runs is taken over the output samples: with none after t = 0 it
-        // would be reported as 0.
-        return Err(SimulationError::NoOutput {
-            output_every: solver.output_every,
-            steps,
-            scheme: solver.scheme.name(),
-        });
-    }
     let mode_steps = steps as f64 * work_per_step(system);
     if mode_steps > MAX_MODE_STEPS {
         return Err(SimulationError::TooMuchWork {
@@ -349,7 +324,6 @@ pub fn run(
     let mut summary = RunSummary {
         peak_abs_deflection_m: 0.0,
         peak_time_s: 0.0,
-        peak_on_every_step: every == 1 || at_output_interval(solver),
         peak_strain_energy: 0.0,
         first_cavitation_s: None,
         steps,
@@ -489,6 +463,20 @@ pub fn run(
         }
         if (n + 1) % every == 0 {
             record(Observed::States(&st), t_next, &mut summary)?;
+        } else {
+            // The peak over every step, not only the outputs (the sum as the sample's).
+            let w = probe_deflection_m(system, &st);
+            if w.abs() > summary.peak_abs_deflection_m {
+                if !w.is_finite() {
+                    return Err(SimulationError::Diverged {
+                        quantity: "the deflection",
+                        value: w,
+                        t_s: t_next,
+                    });
+                }
+                summary.peak_abs_deflection_m = w.abs();
+                summary.peak_time_s = t_next;
+            }
         }
         if (n + 1) % POLL_EVERY_STEPS == 0 || n + 1 == steps {
             if let Some((quantity, value)) = first_non_finite(&st) {

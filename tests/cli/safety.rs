@@ -763,11 +763,11 @@ duration = 5e-3
 #[test]
 fn the_run_summary_states_the_peak_and_warns_outside_the_linear_range() {
     let dir = tempfile::tempdir().unwrap();
-    let s = write(dir.path(), "steel.toml", &example("steel_step.toml"));
+    // The peak of the rows written at every step (NSFD, the example's scheme).
+    let every_step = example("steel_step.toml").replace("output_every = 10", "output_every = 1");
+    let s = write(dir.path(), "steel1.toml", &every_step);
     let o = bin().arg("simulate").arg(&s).output().unwrap();
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(0), "{err}");
-    // The summary states the peak of the rows it wrote.
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let (mut peak, mut t_peak) = (0.0f64, 0.0);
     for line in String::from_utf8_lossy(&o.stdout).lines().skip(1) {
         let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
@@ -777,10 +777,23 @@ fn the_run_summary_states_the_peak_and_warns_outside_the_linear_range() {
     }
     let sig4 = |x: f64| undex_daa::numfmt::sig(x, 4);
     let stated = format!("peak |w| = {} m at t = {} s", sig4(peak), sig4(t_peak));
-    assert!(err.contains(&stated), "`{stated}` not in {err}");
-    let ratio = format!("w_max/h = {}", sig4(peak / 5.76e-3));
-    assert!(err.contains(&ratio), "`{ratio}` not in {err}");
-    assert!(!err.contains("warning"), "{err}");
+    // Whatever the output interval (10, 7 which does not divide the steps, and more than the
+    // run's 10 000 steps, where only t = 0 is written), the summary states that peak of the
+    // Δt grid: it once reported the peak of the rows written, and 0 m with none after t = 0.
+    for every in [10, 7, 1_000_000] {
+        let text = every_step.replace("output_every = 1\n", &format!("output_every = {every}\n"));
+        let s = write(dir.path(), &format!("steel_{every}.toml"), &text);
+        let o = bin().arg("simulate").arg(&s).output().unwrap();
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(0), "output_every = {every}: {err}");
+        assert!(
+            err.contains(&stated),
+            "output_every = {every}: `{stated}` not in {err}"
+        );
+        let ratio = format!("w_max/h = {}", sig4(peak / 5.76e-3));
+        assert!(err.contains(&ratio), "`{ratio}` not in {err}");
+        assert!(!err.contains("warning"), "{err}");
+    }
     // Ten times the pressure: w_max/h ≈ 1.0 is beyond the paper's linear limit of 0.5.
     let s = write(
         dir.path(),

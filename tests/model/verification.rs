@@ -118,19 +118,51 @@ fn exact_output_interval_stepping_equals_fine_stepping_and_keeps_the_peak() {
         ),
     ] {
         let (fine, fine_samples) = summary_and_samples(&system, dt, duration, 1);
-        assert!(fine.peak_on_every_step);
-        // Stepped at Δt with output every 10 steps (NSFD, or exact with the output-interval
-        // stepping turned off as `bench` does), the peak is over the outputs only, and says so.
-        for (scheme, at_interval) in [(Scheme::Nsfd, true), (Scheme::Exact, false)] {
-            let mut sv = solver(scheme, dt, 1e-4);
-            (sv.output_every, sv.exact_output_interval) = (10, at_interval);
-            let s = run_streamed(&system, &sv, &[], RunControl::default(), |_, _| Ok(())).unwrap();
-            assert!(!s.peak_on_every_step, "{name}, {}", scheme.name());
+        // Stepped at Δt with fewer outputs (NSFD, RK4, or exact with the output-interval
+        // stepping turned off as `bench` does), the peak is still every step's: the same value
+        // and time as with an output at every step (it was the outputs' peak, and 0 with none
+        // after t = 0).
+        // (RK4 is stable at this Δt on the rigid plate only; its step loop is the same for all.)
+        let rk4 = (name == "rigid plate").then_some((Scheme::Rk4, true));
+        for (scheme, at_interval) in [(Scheme::Nsfd, true), (Scheme::Exact, false)]
+            .into_iter()
+            .chain(rk4)
+        {
+            // On two threads too: the per-step sums are added in part order, as the outputs.
+            for threads in [1, 2] {
+                let peak = |every: u64| {
+                    let mut sv = solver(scheme, dt, 1e-4);
+                    (sv.output_every, sv.exact_output_interval) = (every, at_interval);
+                    let control = RunControl {
+                        threads,
+                        ..RunControl::default()
+                    };
+                    let s = run_streamed(&system, &sv, &[], control, |_, _| Ok(())).unwrap();
+                    (s.peak_abs_deflection_m, s.peak_time_s)
+                };
+                let every_step = peak(1);
+                assert!(every_step.0 > 0.0, "{name}");
+                for every in [10, 7, 5000] {
+                    // The same step; the value to the rounding of the order of the sum over
+                    // the modes (the per-step sums pair the lanes first).
+                    let (w, t) = peak(every);
+                    let context = format!(
+                        "{name}, {}, every {every}, {threads} threads",
+                        scheme.name()
+                    );
+                    assert_eq!(t, every_step.1, "{context}");
+                    let gap = (w / every_step.0 - 1.0).abs();
+                    assert!(
+                        gap < 1e-14,
+                        "{context}: {w:e} vs {:e} ({gap:e})",
+                        every_step.0
+                    );
+                }
+            }
         }
         let scale = fine_samples.iter().map(|s| s.w_m.abs()).fold(0.0, f64::max);
         for every in [100, 37, 5000] {
             let (coarse, samples) = summary_and_samples(&system, dt, duration, every);
-            assert!(coarse.peak_on_every_step, "{name}");
             assert_eq!(samples.len() as u64, fine.steps / every + 1, "{name}");
             let worst = samples
                 .iter()
