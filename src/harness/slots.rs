@@ -23,6 +23,25 @@ pub struct FigureSlot {
 /// valid region (with discrepancy < ±15% compared to numerical model involving DAA1)", Sec. 6.
 pub const LSDYNA_REL_TOL: f64 = 0.15;
 
+/// Read (and so check) the digitized curves of `slots` before a case computes anything: a
+/// malformed file then ends the run at once, naming the file, not after the case's runs.
+pub fn read_digitized_first(
+    store: &ReferenceStore,
+    slots: &[FigureSlot],
+) -> Result<(), HarnessError> {
+    let dir = store.root.join("digitized");
+    for slot in slots {
+        load_digitized(&dir, slot.stem)?;
+    }
+    Ok(())
+}
+
+/// `slots` paired with our curves, in order (as many curves as slots).
+pub fn paired(slots: &[FigureSlot], curves: Vec<Curve>) -> Vec<(FigureSlot, Curve)> {
+    assert_eq!(slots.len(), curves.len(), "one curve per figure slot");
+    slots.iter().cloned().zip(curves).collect()
+}
+
 /// The report table of a list of slots: a row "awaiting digitization" for each slot whose CSV is
 /// absent, and `checked(slot, ours, digitization)` — which adds the slot's checks and returns the
 /// cells of its row — for each one present. `header` names the columns after

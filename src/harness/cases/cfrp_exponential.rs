@@ -12,7 +12,7 @@ use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::{parting_check, parting_times};
 use crate::harness::prose::Prose;
 use crate::harness::reference::ReferenceStore;
-use crate::harness::slots::{FigureSlot, figure_slot_checks};
+use crate::harness::slots::{FigureSlot, figure_slot_checks, paired, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section};
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::ModalSystem;
@@ -41,6 +41,45 @@ const SMOOTHING_WINDOW_S: f64 = 30e-6;
 const OSCILLATION_START_S: f64 = 0.1e-3;
 /// Sec. 3.3: "The results are more or less the same as those that use (M, N) = (6, 6)".
 const COARSE_MODES: u32 = 6;
+
+/// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
+const SLOTS: [FigureSlot; 7] = [
+    FigureSlot {
+        figure: "Fig. 5(a)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation",
+        stem: "fig5a_lsdyna_no_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 5(a)",
+        curve: "LS-DYNA/USA (DAA1) with cavitation",
+        stem: "fig5a_lsdyna_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 5(b)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation",
+        stem: "fig5b_lsdyna_no_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 6(a)",
+        curve: "LS-DYNA/USA (DAA1)",
+        stem: "fig6a_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 6(b)",
+        curve: "LS-DYNA/USA (DAA1)",
+        stem: "fig6b_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 11(b)",
+        curve: "LS-DYNA/USA (DAA1) σ11",
+        stem: "fig11b_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 11(c)",
+        curve: "LS-DYNA/USA (DAA1) σ22",
+        stem: "fig11c_lsdyna",
+    },
+];
 
 fn run_nsfd(system: &ModalSystem, probes: &[Vec<f64>]) -> Result<History, HarnessError> {
     Ok(simulate(
@@ -170,53 +209,18 @@ fn figures(r: &Runs, p0: f64) -> (Vec<Figure>, Vec<(FigureSlot, Curve)>) {
         },
     ];
     let times = || original.samples.iter().map(|s| s.t_s).collect::<Vec<_>>();
-    let slot = |figure, curve, stem| FigureSlot {
-        figure,
-        curve,
-        stem,
-    };
-    let slots = vec![
-        (
-            slot(
-                "Fig. 5(a)",
-                "LS-DYNA/USA (DAA1) without cavitation",
-                "fig5a_lsdyna_no_cavitation",
-            ),
+    let slots = paired(
+        &SLOTS,
+        vec![
             history_curve(original, |s| s.w_m),
-        ),
-        (
-            slot(
-                "Fig. 5(a)",
-                "LS-DYNA/USA (DAA1) with cavitation",
-                "fig5a_lsdyna_cavitation",
-            ),
             history_curve(original, |s| s.w_m),
-        ),
-        (
-            slot(
-                "Fig. 5(b)",
-                "LS-DYNA/USA (DAA1) without cavitation",
-                "fig5b_lsdyna_no_cavitation",
-            ),
             history_curve(original, |s| s.p_total_pa / p0),
-        ),
-        (
-            slot("Fig. 6(a)", "LS-DYNA/USA (DAA1)", "fig6a_lsdyna"),
             history_curve(improved, |s| s.w_m),
-        ),
-        (
-            slot("Fig. 6(b)", "LS-DYNA/USA (DAA1)", "fig6b_lsdyna"),
             history_curve(improved, |s| s.p_total_pa / p0),
-        ),
-        (
-            slot("Fig. 11(b)", "LS-DYNA/USA (DAA1) σ11", "fig11b_lsdyna"),
             Curve::new(times(), original.extra[0].clone()),
-        ),
-        (
-            slot("Fig. 11(c)", "LS-DYNA/USA (DAA1) σ22", "fig11c_lsdyna"),
             Curve::new(times(), original.extra[1].clone()),
-        ),
-    ];
+        ],
+    );
     (
         vec![
             Figure::new(
@@ -243,6 +247,7 @@ fn figures(r: &Runs, p0: f64) -> (Vec<Figure>, Vec<(FigureSlot, Curve)>) {
 }
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;
     let peak_time = prose.get("cfrp_peak_deflection_time")?;
     let taylor_time = prose.get("cfrp_taylor_agreement_time")?;

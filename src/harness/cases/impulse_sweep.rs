@@ -8,7 +8,7 @@ use crate::harness::compare::{Check, CheckList, Relation, Tolerance};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::reference::ReferenceStore;
-use crate::harness::slots::{FigureSlot, figure_point_checks};
+use crate::harness::slots::{FigureSlot, figure_point_checks, paired, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::ModalSystem;
@@ -21,6 +21,20 @@ use crate::paper::{self, Paper};
 use crate::schemes::Scheme;
 use crate::simulate::{simulate, solver};
 
+/// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
+const SLOTS: [FigureSlot; 2] = [
+    FigureSlot {
+        figure: "Fig. 9(a)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation, w_max/h vs P0 [Pa]",
+        stem: "fig9a_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 9(b)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation, strain energy [J] vs I0 [N·s/m²]",
+        stem: "fig9b_lsdyna",
+    },
+];
+
 pub const NAME: &str = "impulse_sweep";
 pub const TITLE: &str = "Sec. 5.2.1, Fig. 9: CFRP plate under varying peak pressure";
 
@@ -29,6 +43,7 @@ pub const TITLE: &str = "Sec. 5.2.1, Fig. 9: CFRP plate under varying peak press
 const PRESSURES_MPA: [f64; 8] = [0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.6];
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    read_digitized_first(store, &SLOTS)?;
     let plate = Paper::load(store)?.cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
     let tau_s = paper::cfrp_exponential_wave().decay_time_s();
     let water = Fluid::SEA_WATER;
@@ -73,30 +88,19 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             sig(ut, 4),
         ]);
     }
-    let slots = vec![
-        (
-            FigureSlot {
-                figure: "Fig. 9(a)",
-                curve: "LS-DYNA/USA (DAA1) without cavitation, w_max/h vs P0 [Pa]",
-                stem: "fig9a_lsdyna",
-            },
+    let slots = paired(
+        &SLOTS,
+        vec![
             Curve::new(
                 w_d.iter().map(|q| q.0 * 1e6).collect(),
                 w_d.iter().map(|q| q.1).collect(),
             ),
-        ),
-        (
-            FigureSlot {
-                figure: "Fig. 9(b)",
-                curve: "LS-DYNA/USA (DAA1) without cavitation, strain energy [J] vs I0 [N·s/m²]",
-                stem: "fig9b_lsdyna",
-            },
             Curve::new(
                 u_d.iter().map(|q| q.0).collect(),
                 u_d.iter().map(|q| q.1).collect(),
             ),
-        ),
-    ];
+        ],
+    );
     let slot_table = figure_point_checks(store, &slots, &mut checks)?;
     let underestimate = "the results of analytical (two-step) approach underestimate in all cases";
     let one_sided = |name: &str, method: &str, computed: f64, reference: f64, claim: Claim| Check {

@@ -12,7 +12,7 @@ use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
 use crate::harness::reference::ReferenceStore;
 use crate::harness::rounding::lamina_rounding_hz;
-use crate::harness::slots::{FigureSlot, figure_point_checks};
+use crate::harness::slots::{FigureSlot, figure_point_checks, paired, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::ModalSystem;
@@ -26,6 +26,20 @@ use crate::paper::{self, Paper};
 use crate::schemes::Scheme;
 use crate::simulate::{simulate, solver};
 
+/// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
+const SLOTS: [FigureSlot; 2] = [
+    FigureSlot {
+        figure: "Fig. 10",
+        curve: "LS-DYNA/USA (DAA1) without cavitation, ŵ vs τ/T0",
+        stem: "fig10_lsdyna_no_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 10",
+        curve: "LS-DYNA/USA (DAA1) with cavitation, ŵ vs τ/T0",
+        stem: "fig10_lsdyna_cavitation",
+    },
+];
+
 pub const NAME: &str = "psi_sweep";
 pub const TITLE: &str = "Sec. 5.2.2, Table 4 and Fig. 10: FSI parameter sweep";
 
@@ -36,6 +50,7 @@ const PSI_UPPER: f64 = 33.0;
 const PSI_LOWER: f64 = 8.7;
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    read_digitized_first(store, &SLOTS)?;
     let table = store.table("paper/table4_load_cases.csv")?;
     let prose = Prose::load(store)?;
     let f0_stated = prose.get("thick_cfrp_f0")?;
@@ -155,24 +170,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         daa1_pts.iter().map(|q| q.0).collect(),
         daa1_pts.iter().map(|q| q.1).collect(),
     );
-    let slots = vec![
-        (
-            FigureSlot {
-                figure: "Fig. 10",
-                curve: "LS-DYNA/USA (DAA1) without cavitation, ŵ vs τ/T0",
-                stem: "fig10_lsdyna_no_cavitation",
-            },
-            ours.clone(),
-        ),
-        (
-            FigureSlot {
-                figure: "Fig. 10",
-                curve: "LS-DYNA/USA (DAA1) with cavitation, ŵ vs τ/T0",
-                stem: "fig10_lsdyna_cavitation",
-            },
-            ours,
-        ),
-    ];
+    let slots = paired(&SLOTS, vec![ours.clone(), ours]);
     let slot_table = figure_point_checks(store, &slots, &mut checks)?;
     let panel = Panel {
         title: "Fig. 10 dimensionless peak deflection vs τ/T0".into(),

@@ -15,7 +15,7 @@ use crate::harness::figure::{Figure, Panel, history_series};
 use crate::harness::parting::{parting_check, parting_times};
 use crate::harness::prose::{Prose, ProseValue};
 use crate::harness::reference::ReferenceStore;
-use crate::harness::slots::{FigureSlot, figure_slot_checks};
+use crate::harness::slots::{FigureSlot, figure_slot_checks, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Interpretation, ReadingScore, Section};
 use crate::model::daa1::ModalSystem;
 use crate::model::rayleigh::piston_added_mass_kg_per_m2;
@@ -24,6 +24,50 @@ use crate::numfmt::{percent, sig};
 use crate::paper;
 use crate::schemes::Scheme;
 use crate::simulate::{History, Sample, simulate, solver};
+
+/// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
+const SLOTS: [FigureSlot; 8] = [
+    FigureSlot {
+        figure: "Fig. 3(a)",
+        curve: "LS-DYNA/USA (DAA1) with cavitation",
+        stem: "fig3a_lsdyna_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(a)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation",
+        stem: "fig3a_lsdyna_no_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(b)",
+        curve: "LS-DYNA/USA (DAA1) with cavitation",
+        stem: "fig3b_lsdyna_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(b)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation",
+        stem: "fig3b_lsdyna_no_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(c)",
+        curve: "LS-DYNA/USA (DAA1) with cavitation",
+        stem: "fig3c_lsdyna_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(c)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation",
+        stem: "fig3c_lsdyna_no_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(d)",
+        curve: "LS-DYNA/USA (DAA1) with cavitation",
+        stem: "fig3d_lsdyna_cavitation",
+    },
+    FigureSlot {
+        figure: "Fig. 3(d)",
+        curve: "LS-DYNA/USA (DAA1) without cavitation",
+        stem: "fig3d_lsdyna_no_cavitation",
+    },
+];
 
 pub const NAME: &str = "rigid_plate";
 pub const TITLE: &str = "Sec. 3.1, Fig. 3: spring-supported rigid plate";
@@ -97,13 +141,6 @@ fn fig3(
         2 => s.a_m_per_s2,
         _ => s.p_total_pa,
     };
-    let stems = [
-        ["fig3a_lsdyna_cavitation", "fig3a_lsdyna_no_cavitation"],
-        ["fig3b_lsdyna_cavitation", "fig3b_lsdyna_no_cavitation"],
-        ["fig3c_lsdyna_cavitation", "fig3c_lsdyna_no_cavitation"],
-        ["fig3d_lsdyna_cavitation", "fig3d_lsdyna_no_cavitation"],
-    ];
-    let figs = ["Fig. 3(a)", "Fig. 3(b)", "Fig. 3(c)", "Fig. 3(d)"];
     let mut figure_panels = Vec::new();
     let mut slots = Vec::new();
     for (title, unit, scale, k) in panels {
@@ -121,20 +158,13 @@ fn fig3(
                 history_series("Taylor (1941)", taylor, |s| pick(s, k) * scale),
             ],
         });
+        // SLOTS: with, then without cavitation, per panel.
         slots.push((
-            FigureSlot {
-                figure: figs[k],
-                curve: "LS-DYNA/USA (DAA1) with cavitation",
-                stem: stems[k][0],
-            },
+            SLOTS[2 * k].clone(),
             history_curve(nsfd_cav, |s| pick(s, k)),
         ));
         slots.push((
-            FigureSlot {
-                figure: figs[k],
-                curve: "LS-DYNA/USA (DAA1) without cavitation",
-                stem: stems[k][1],
-            },
+            SLOTS[2 * k + 1].clone(),
             history_curve(nsfd, |s| pick(s, k)),
         ));
     }
@@ -148,6 +178,7 @@ fn fig3(
 }
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;
     let cutoff = prose.get("rigid_cavitation_cutoff_time")?;
     let taylor_time = prose.get("rigid_taylor_agreement_time")?;

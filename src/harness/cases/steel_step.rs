@@ -12,7 +12,7 @@ use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::parting_check;
 use crate::harness::prose::Prose;
 use crate::harness::reference::ReferenceStore;
-use crate::harness::slots::{FigureSlot, figure_slot_checks};
+use crate::harness::slots::{FigureSlot, figure_slot_checks, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::ModalSystem;
@@ -22,6 +22,30 @@ use crate::numfmt::{percent, sig};
 use crate::paper::{self, Paper};
 use crate::schemes::Scheme;
 use crate::simulate::{History, Sample, simulate, solver};
+
+/// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
+const SLOTS: [FigureSlot; 4] = [
+    FigureSlot {
+        figure: "Fig. 4(a)",
+        curve: "LS-DYNA/USA (DAA1)",
+        stem: "fig4a_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 4(b)",
+        curve: "LS-DYNA/USA (DAA1)",
+        stem: "fig4b_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 4(c)",
+        curve: "LS-DYNA/USA (DAA1)",
+        stem: "fig4c_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 4(d)",
+        curve: "LS-DYNA/USA (DAA1)",
+        stem: "fig4d_lsdyna",
+    },
+];
 
 pub const NAME: &str = "steel_step";
 pub const TITLE: &str = "Secs. 3.2 and 4.3, Figs. 4 and 7: steel plate under a step load";
@@ -126,13 +150,6 @@ fn figures(
         ("Fig. 4(c) acceleration", "a [km/s²]"),
         ("Fig. 4(d) normalized total pressure", "P_tot/P0 [-]"),
     ];
-    let stems = [
-        "fig4a_lsdyna",
-        "fig4b_lsdyna",
-        "fig4c_lsdyna",
-        "fig4d_lsdyna",
-    ];
-    let figs = ["Fig. 4(a)", "Fig. 4(b)", "Fig. 4(c)", "Fig. 4(d)"];
     let mut panels = Vec::new();
     let mut slots = Vec::new();
     for (k, (title, unit)) in titles.iter().enumerate() {
@@ -146,14 +163,7 @@ fn figures(
                 history_series("Taylor 2D", taylor2d, |s| plotted(s, k)),
             ],
         });
-        slots.push((
-            FigureSlot {
-                figure: figs[k],
-                curve: "LS-DYNA/USA (DAA1)",
-                stem: stems[k],
-            },
-            history_curve(daa1, |s| si(s, k)),
-        ));
+        slots.push((SLOTS[k].clone(), history_curve(daa1, |s| si(s, k))));
     }
     // Fig. 7: the histories of all mode counts lie on top of each other, so the figure also
     // shows each one's difference from the finest.
@@ -228,6 +238,7 @@ fn figures(
 }
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;
     let t1d = prose.get("steel_taylor1d_agreement_time")?;
     let t2d = prose.get("steel_taylor2d_agreement_time")?;

@@ -10,7 +10,7 @@ use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
 use crate::harness::reference::ReferenceStore;
-use crate::harness::slots::{FigureSlot, figure_point_checks};
+use crate::harness::slots::{FigureSlot, figure_point_checks, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::ModalSystem;
@@ -20,6 +20,20 @@ use crate::numfmt::sig;
 use crate::paper::{self, Paper};
 use crate::schemes::Scheme;
 use crate::simulate::{simulate, solver};
+
+/// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
+const SLOTS: [FigureSlot; 2] = [
+    FigureSlot {
+        figure: "Fig. 8(a)",
+        curve: "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
+        stem: "fig8a_lsdyna",
+    },
+    FigureSlot {
+        figure: "Fig. 8(b)",
+        curve: "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
+        stem: "fig8b_lsdyna",
+    },
+];
 
 pub const NAME: &str = "step_sweep";
 pub const TITLE: &str = "Sec. 5.1, Fig. 8: steel plates under step pressures";
@@ -35,6 +49,7 @@ struct SweptPlate {
 }
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+    read_digitized_first(store, &SLOTS)?;
     let limit = Prose::load(store)?.get("validity_deflection_ratio")?;
     let paper = Paper::load(store)?;
     let water = Fluid::SEA_WATER;
@@ -93,19 +108,8 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             per_pa.push(ratio / p0);
         }
         slots.push((
-            FigureSlot {
-                figure: if p.label == "thin" {
-                    "Fig. 8(a)"
-                } else {
-                    "Fig. 8(b)"
-                },
-                curve: "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
-                stem: if p.label == "thin" {
-                    "fig8a_lsdyna"
-                } else {
-                    "fig8b_lsdyna"
-                },
-            },
+            // SLOTS: the thin plate, then the thick one.
+            SLOTS[usize::from(p.label != "thin")].clone(),
             Curve::new(p.pressures_pa.clone(), points.iter().map(|q| q.1).collect()),
         ));
         let mean = per_pa.iter().sum::<f64>() / per_pa.len() as f64;
