@@ -358,7 +358,7 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
         }
         Command::Run { case, reference } => {
             let c = harness::find(&case)?;
-            let o = (c.run)(&store(reference))?;
+            let o = c.run_checked(&store(reference))?;
             out.print(&checks_table(&o))?;
             if all_as_expected(std::slice::from_ref(&o)) {
                 0

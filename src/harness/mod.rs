@@ -29,6 +29,23 @@ pub struct Case {
     pub name: &'static str,
     pub title: &'static str,
     pub run: fn(&ReferenceStore) -> Result<CaseOutput, HarnessError>,
+    /// Reads (and so checks) the reference files the case reads at length after computing,
+    /// cheaply and before anything is computed, so that a malformed file ends a run at once;
+    /// `run` reads them again itself.
+    pub inputs: Option<InputCheck>,
+}
+
+/// A case's input check ([`Case::inputs`]).
+pub type InputCheck = fn(&ReferenceStore) -> Result<(), HarnessError>;
+
+impl Case {
+    /// The case's input check, then the case.
+    pub fn run_checked(&self, store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
+        if let Some(inputs) = self.inputs {
+            inputs(store)?;
+        }
+        (self.run)(store)
+    }
 }
 
 /// Every case `validate` runs, in report order.
@@ -40,18 +57,25 @@ pub fn registry() -> Vec<Case> {
                 name: $m::NAME,
                 title: $m::TITLE,
                 run: $m::run,
+                inputs: None,
+            }
+        };
+        ($m:ident, inputs) => {
+            Case {
+                inputs: Some($m::read_inputs),
+                ..case!($m)
             }
         };
     }
     vec![
-        case!(rigid_plate),
-        case!(steel_step),
-        case!(cfrp_exponential),
-        case!(table3),
-        case!(table4),
-        case!(step_sweep),
-        case!(impulse_sweep),
-        case!(psi_sweep),
+        case!(rigid_plate, inputs),
+        case!(steel_step, inputs),
+        case!(cfrp_exponential, inputs),
+        case!(table3, inputs),
+        case!(table4, inputs),
+        case!(step_sweep, inputs),
+        case!(impulse_sweep, inputs),
+        case!(psi_sweep, inputs),
         case!(literature),
         case!(daa1_accuracy),
         case!(timing),
@@ -93,6 +117,12 @@ pub fn run_named(
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(registry.len());
-    // After a case fails (a malformed reference file) no further case is started.
+    // Every case's input check first (milliseconds), then the cases; after a case fails no
+    // further case is started.
+    for case in &registry {
+        if let Some(inputs) = case.inputs {
+            inputs(store)?;
+        }
+    }
     crate::parallel::try_map(registry.len(), threads, &|i| (registry[i].run)(store))
 }

@@ -246,6 +246,11 @@ fn figures(r: &Runs, p0: f64) -> (Vec<Figure>, Vec<(FigureSlot, Curve)>) {
     )
 }
 
+/// The digitized curves (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_digitized_first(store, &SLOTS)
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;

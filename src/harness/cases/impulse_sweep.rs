@@ -42,6 +42,11 @@ pub const TITLE: &str = "Sec. 5.2.1, Fig. 9: CFRP plate under varying peak press
 /// decay time (τ = 1.3 ms) from Subsection 3.3"; improved added mass and 36 modes (Sec. 5).
 const PRESSURES_MPA: [f64; 8] = [0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.6];
 
+/// The digitized curves (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_digitized_first(store, &SLOTS)
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let plate = Paper::load(store)?.cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());

@@ -49,6 +49,11 @@ const DURATION_S: f64 = 1e-3;
 const PSI_UPPER: f64 = 33.0;
 const PSI_LOWER: f64 = 8.7;
 
+/// The digitized curves (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_digitized_first(store, &SLOTS)
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let table = store.table("paper/table4_load_cases.csv")?;

@@ -177,6 +177,11 @@ fn fig3(
     (figure, slots)
 }
 
+/// The digitized curves (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_digitized_first(store, &SLOTS)
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;

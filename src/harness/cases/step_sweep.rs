@@ -48,6 +48,11 @@ struct SweptPlate {
     duration_s: f64,
 }
 
+/// The digitized curves (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_digitized_first(store, &SLOTS)
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let limit = Prose::load(store)?.get("validity_deflection_ratio")?;

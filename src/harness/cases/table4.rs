@@ -284,6 +284,12 @@ fn implied_constants(rows: &[Row], k: &SimilitudeConstants, ms: f64) -> String {
     )
 }
 
+/// The Table 4 rows (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_rows(store)?;
+    Ok(())
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let rows = read_rows(store)?;
     let plate = Paper::load(store)?.cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());

@@ -589,6 +589,12 @@ fn couplings_text(paper: &Paper) -> String {
     )
 }
 
+/// The Table 3 rows (see [`crate::harness::Case::inputs`]).
+pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
+    read_rows(&store.table(FILE)?)?;
+    Ok(())
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let rows = read_rows(&store.table(FILE)?)?;
     let paper = Paper::load(store)?;
