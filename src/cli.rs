@@ -1,4 +1,4 @@
-//! Command-line interface: `validate`, `list`, `run`, `modes`, `simulate`, `sweep`, `bench`. Part
+//! Command-line interface: `validate`, `list`, `run`, `simulate`, `bench`, `sweep`, `modes`. Part
 //! of the binary only: the library does the work and knows nothing of the command line.
 //!
 //! Every write to standard output is checked: a closed pipe (`| head`) ends the command quietly,

@@ -72,6 +72,9 @@ extern crate self as undex_daa;
 #[path = "../tests/cases/main.rs"]
 mod cases;
 #[cfg(test)]
+#[path = "../tests/docs/main.rs"]
+mod docs_tests;
+#[cfg(test)]
 #[path = "../tests/model/main.rs"]
 mod model_tests;
 

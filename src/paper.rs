@@ -1,8 +1,11 @@
 //! The paper's inputs, in one home (as russell's `Samples` keeps its named problems): every
 //! structure and load the paper analyses, built from the transcribed tables in
 //! `reference/paper/` (Table 1 steel, Table 2 lamina, Table 5 workloads) and from the inputs its
-//! prose states, each cited by section. Cases, tests and the benchmark all build their problems
-//! here; what the paper printed as *results* is read by the cases from `reference/`.
+//! prose states, each cited by section. The cases, the integration tests under `tests/` and the
+//! benchmark build their problems here (the model's own unit tests in `src/model/` still type
+//! the Table 1 steel section beside the formula they test: sharing this fixture with them is
+//! open work of the architecture round); what the paper printed as *results* is read by the
+//! cases from `reference/`.
 
 use crate::error::InputError;
 use crate::harness::reference::{ReferenceStore, ReferenceTable};

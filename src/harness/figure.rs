@@ -1,4 +1,4 @@
-//! Figures as data: panels of series, each a labelled list of points. `report/svg.rs` draws them.
+//! Figures as data: panels of series, each a labelled list of points. `src/report/svg.rs` draws them.
 
 use crate::simulate::{History, Sample};
 

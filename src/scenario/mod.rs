@@ -12,7 +12,8 @@
 //! [load]         # kind = "exponential" (peak_pressure, decay_time) | "step" (peak_pressure)
 //!                # | "tnt" (charge_mass [kg], standoff [m]; Eq. (2), Reid 1996 constants)
 //! [structure]    # kind = "rigid" (areal_mass, areal_stiffness, added_mass)
-//!                # | "plate" (length_x, length_y, density, modes, added_mass = "greenspon" | "improved",
+//!                # | "plate" (length_x, length_y, density, modes, added_mass = "greenspon" |
+//!                #   "improved" | "rayleigh" | "rayleigh_coupled", rotary_inertia = false,
 //!                #   shear_correction = 5/6, material = { kind = "isotropic", youngs_modulus,
 //!                #   poisson_ratio, thickness } | { kind = "laminate", e1, e2, nu12, g12, g13, g23,
 //!                #   ply_thickness, angles_deg = [...] }); either kind: baffle = false

@@ -1,8 +1,8 @@
 //! Time schemes for the DAA1 modal system ([`crate::model::daa1`]): the paper's NSFD (Eqs. (15)–(16),
 //! (25a)–(25d)), classical RK4, and the exact exponential integrator used as the verification
-//! reference. All three share the state layout (structure of arrays over modes) and the
-//! cavitation clamp, and precompute every per-mode coefficient so the step loop has no
-//! transcendental call and no allocation.
+//! reference. All three share the state layout (structure of arrays over modes) and precompute
+//! every per-mode coefficient so the step loop has no transcendental call and no allocation; the
+//! cavitation clamp is applied between steps by [`crate::simulate`], whatever the scheme.
 
 pub mod blocked;
 pub mod eigen;

@@ -54,9 +54,10 @@ impl History {
     }
 }
 
-/// Most mode-steps (steps × modes) one run may take: about two minutes at the measured
-/// 1.2 ns per mode-step of NSFD and the exact integrator (see `report/TIMING.md`), so a run can
-/// never go on for days by a typing slip in `time_step` or `duration`.
+/// Most mode-steps (steps × modes) one run may take: one to two minutes at the 0.6–1.4 ns per
+/// mode-step measured for NSFD and the exact integrator on a 2-core machine (`report/TIMING.md`;
+/// the spread is the machine's load), so a run can never go on for days by a typing slip in
+/// `time_step` or `duration`.
 pub const MAX_MODE_STEPS: f64 = 1e11;
 
 /// Why a run was refused or stopped. Each message names the scenario field to change.
