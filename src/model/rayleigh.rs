@@ -97,26 +97,43 @@ fn unit_kernel_quadrant(nx: usize, ny: usize, hx: f64, hy: f64) -> Arc<Vec<f64>>
 
 /// K(d, e) for cells hx × hy, row-major (d·ny + e) \[m\].
 fn kernel_quadrant(nx: usize, ny: usize, hx: f64, hy: f64) -> Vec<f64> {
-    // The antiderivative on the (nx + 1) × (ny + 1) grid of cell corners; on square cells it is
-    // symmetric, and half of it is computed.
+    // The antiderivative F on the (nx + 1) × (ny + 1) grid of cell corners, two rows at a time
+    // (F rows d and d + 1 give K row d). On square cells F is symmetric: row i is needed from
+    // column i − 1 on only, and K(e, d), e > d, comes from the same two rows (in the order of
+    // terms that F(j, i) = F(i, j) gives it).
     let corner = |i: usize, j: usize| antiderivative((i as f64 - 0.5) * hx, (j as f64 - 0.5) * hy);
     let symmetric = nx == ny && hx == hy;
-    let mut f = vec![0.0; (nx + 1) * (ny + 1)];
-    for i in 0..=nx {
-        let first = if symmetric { i } else { 0 };
-        for j in first..=ny {
-            let v = corner(i, j);
-            f[i * (ny + 1) + j] = v;
-            if symmetric {
-                f[j * (ny + 1) + i] = v;
-            }
-        }
-    }
-    let at = |i: usize, j: usize| f[i * (ny + 1) + j];
+    let first_column = |i: usize| if symmetric { i.saturating_sub(1) } else { 0 };
+    let mut lower: Vec<f64> = (0..=ny).map(|j| corner(0, j)).collect();
+    let mut upper = vec![0.0; ny + 1];
     let mut k = vec![0.0; nx * ny];
-    for d in 0..nx {
-        for e in 0..ny {
-            k[d * ny + e] = at(d + 1, e + 1) - at(d, e + 1) - at(d + 1, e) + at(d, e);
+    // K(e, d) of a band of BAND rows d, `band[(d − d0)·ny + e]`, written to column d of K in
+    // runs of BAND (cache lines, not one row per value).
+    const BAND: usize = 64;
+    let mut band = vec![0.0; if symmetric { BAND * ny } else { 0 }];
+    for d0 in (0..nx).step_by(BAND) {
+        let d1 = (d0 + BAND).min(nx);
+        for d in d0..d1 {
+            let from = first_column(d + 1);
+            for (j, u) in upper.iter_mut().enumerate().skip(from) {
+                *u = corner(d + 1, j);
+            }
+            let first = if symmetric { d } else { 0 };
+            for e in first..ny {
+                k[d * ny + e] = upper[e + 1] - lower[e + 1] - upper[e] + lower[e];
+                if symmetric {
+                    band[(d - d0) * ny + e] = upper[e + 1] - upper[e] - lower[e + 1] + lower[e];
+                }
+            }
+            std::mem::swap(&mut lower, &mut upper);
+        }
+        if symmetric {
+            for e in d0 + 1..ny {
+                // Rows e of K, columns d0 … min(d1, e) − 1 (below the diagonal).
+                for d in d0..d1.min(e) {
+                    k[e * ny + d] = band[(d - d0) * ny + e];
+                }
+            }
         }
     }
     k
@@ -369,7 +386,9 @@ pub fn work_estimate(modes: &[Mode], whole: bool) -> f64 {
 }
 
 /// Bytes the finest grid's kernel takes while [`modal_added_mass`] or [`diagonal_added_mass`]
-/// runs (the corner antiderivatives and the kernel quadrant, 8 bytes a cell each).
+/// runs, bounded above: the kernel quadrant is 8 bytes a cell, counted twice here for the rest
+/// (`modes` at `modes = 50`, a 4356 × 4356 grid, peaked at 191 MB for the whole process against
+/// the 304 MB estimated).
 pub fn memory_estimate_bytes(modes: &[Mode]) -> f64 {
     let (nx, ny) = cells_for(modes);
     16.0 * (nx + 1) as f64 * (ny + 1) as f64
@@ -487,6 +506,24 @@ mod tests {
             (fine - exact).abs() < (coarse - exact).abs() / 3.0,
             "converges: {coarse} → {fine} toward {exact}"
         );
+    }
+
+    /// The two-row, banded quadrant is the corner-grid formula to the bit, on square cells
+    /// (half the corners, the lower triangle from the band, two bands and a partial one) and on
+    /// oblong ones.
+    #[test]
+    fn the_kernel_quadrant_is_the_corner_grid_formula() {
+        for (nx, ny, hx, hy) in [(150, 150, 0.01, 0.01), (40, 30, 0.02, 0.01)] {
+            let f =
+                |i: usize, j: usize| antiderivative((i as f64 - 0.5) * hx, (j as f64 - 0.5) * hy);
+            let k = kernel_quadrant(nx, ny, hx, hy);
+            for d in 0..nx {
+                for e in 0..ny {
+                    let expected = f(d + 1, e + 1) - f(d, e + 1) - f(d + 1, e) + f(d, e);
+                    assert_eq!(k[d * ny + e].to_bits(), expected.to_bits(), "({d}, {e})");
+                }
+            }
+        }
     }
 
     #[test]
