@@ -53,6 +53,7 @@ pub mod model;
 pub mod numfmt;
 pub mod paper;
 pub mod parallel;
+pub mod reference;
 pub mod report;
 pub mod scenario;
 pub mod schemes;

@@ -8,7 +8,6 @@
 //! cases from `reference/`.
 
 use crate::error::InputError;
-use crate::harness::reference::{ReferenceStore, ReferenceTable};
 use crate::model::added_mass::AddedMassModel;
 use crate::model::daa1::{ModalSystem, RigidPlate};
 use crate::model::fluid::Fluid;
@@ -16,6 +15,7 @@ use crate::model::incident::IncidentWave;
 use crate::model::laminate::{Lamina, Laminate};
 use crate::model::plate::Plate;
 use crate::model::readings::CfrpStacking;
+use crate::reference::{ReferenceStore, ReferenceTable};
 
 /// Side of the "thick" plates (a/h = 17.4), Table 1 and Sec. 5: 100 mm.
 pub const THICK_SIDE_M: f64 = 0.1;

@@ -5,7 +5,7 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
-        if let Ok(t) = undex_daa::harness::reference::ReferenceTable::parse(Path::new("fuzz.csv"), text) {
+        if let Ok(t) = undex_daa::reference::ReferenceTable::parse(Path::new("fuzz.csv"), text) {
             for i in 0..t.rows.len() {
                 for c in t.header.clone() {
                     let _ = t.printed(i, &c);

@@ -4,8 +4,8 @@
 //! calibrated axes are input errors, never a pass.
 
 use super::curves::Curve;
-use super::reference::ReferenceTable;
 use crate::error::InputError;
+use crate::reference::ReferenceTable;
 use serde::Deserialize;
 use std::path::Path;
 

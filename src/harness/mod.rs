@@ -1,4 +1,4 @@
-//! The validation harness: the one comparator, the reference store, the paper's prose values and
+//! The validation harness: the one comparator, the paper's prose values and
 //! digitized figures, the claims ledger, the case registry and what every case returns
 //! ([`CaseOutput`]), which the report, the CLI and the tests all consume. A case uses the model,
 //! the schemes and the harness, never another case or the benchmark tool.
@@ -14,7 +14,6 @@ pub mod interpretation;
 pub mod output;
 pub mod parting;
 pub mod prose;
-pub mod reference;
 pub mod rounding;
 pub mod slots;
 
@@ -22,7 +21,7 @@ pub use interpretation::{Interpretation, ReadingScore, rms_and_max};
 pub use output::{Block, CaseOutput, Section, Table};
 
 use crate::error::HarnessError;
-use reference::ReferenceStore;
+use crate::reference::ReferenceStore;
 
 /// A registered case.
 pub struct Case {

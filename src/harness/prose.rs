@@ -3,8 +3,8 @@
 
 use super::claims::Claim;
 use super::compare::Tolerance;
-use super::reference::{PrintedValue, ReferenceStore};
 use crate::error::{HarnessError, InputError};
+use crate::reference::{PrintedValue, ReferenceStore};
 
 const FILE: &str = "paper/prose_values.csv";
 

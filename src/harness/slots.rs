@@ -6,9 +6,9 @@ use super::compare::{Check, CheckList, Relation, Tolerance};
 use super::curves::{Curve, metrics};
 use super::digitized::{DIGITIZATION_PX, DigitizedCurve, load_digitized};
 use super::output::Table;
-use super::reference::ReferenceStore;
 use crate::error::HarnessError;
 use crate::numfmt::sig;
+use crate::reference::ReferenceStore;
 
 /// A figure curve the paper shows from LS-DYNA/USA, awaiting digitization.
 #[derive(Debug, Clone, PartialEq)]

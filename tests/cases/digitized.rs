@@ -5,7 +5,7 @@
 
 use undex_daa::harness;
 use undex_daa::harness::compare::Status;
-use undex_daa::harness::reference::ReferenceStore;
+use undex_daa::reference::ReferenceStore;
 
 const CALIBRATION: &str = r#"
 figure = "Fig. 5(a)"

@@ -138,3 +138,54 @@ fn named_paths_are_found_and_expanded() {
         ]
     );
 }
+
+/// The layers below the harness (README, Layout) name nothing of the harness, the report or the
+/// command line: `paper.rs` once reached the harness for its reference store, and through it the
+/// model's and the schemes' unit tests did too.
+#[test]
+fn the_lower_layers_import_nothing_of_the_harness_the_report_or_the_cli() {
+    let lower = [
+        "src/model",
+        "src/schemes",
+        "src/simulate",
+        "src/scenario",
+        "src/files",
+        "src/paper.rs",
+        "src/reference.rs",
+        "src/numfmt.rs",
+        "src/parallel.rs",
+    ];
+    let mut files = Vec::new();
+    for part in lower {
+        let path = root().join(part);
+        if path.is_dir() {
+            rust_files(&path, &mut files);
+        } else {
+            files.push(path);
+        }
+    }
+    assert!(files.len() > 30, "{} files", files.len());
+    let mut found = Vec::new();
+    for file in files {
+        let text = std::fs::read_to_string(&file).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            for upper in [
+                "crate::harness",
+                "crate::report",
+                "crate::cli",
+                "crate::bench",
+            ] {
+                if code.contains(upper) {
+                    let name = file.strip_prefix(root()).unwrap_or(&file).display();
+                    found.push(format!("{name}:{}: {}", n + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "lower layers reach up:\n{}",
+        found.join("\n")
+    );
+}

@@ -238,7 +238,7 @@ proptest! {
 
     #[test]
     fn reference_csv_parser_never_panics(text in "\\PC{0,300}") {
-        if let Ok(t) = undex_daa::harness::reference::ReferenceTable::parse(std::path::Path::new("fuzz.csv"), &text) {
+        if let Ok(t) = undex_daa::reference::ReferenceTable::parse(std::path::Path::new("fuzz.csv"), &text) {
             for i in 0..t.rows.len() {
                 for c in t.header.clone() {
                     let _ = t.printed(i, &c);

@@ -3,8 +3,8 @@
 //! snapshot in `golden/`.
 #![allow(dead_code)]
 
-use undex_daa::harness::reference::ReferenceStore;
 use undex_daa::harness::{self, CaseOutput};
+use undex_daa::reference::ReferenceStore;
 
 /// The bundled reference folder of the crate.
 pub fn bundled_store() -> ReferenceStore {

@@ -11,7 +11,6 @@ use crate::harness::curves::{Curve, high_frequency_rms, history_curve, metrics};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::{parting_check, parting_times};
 use crate::harness::prose::Prose;
-use crate::harness::reference::ReferenceStore;
 use crate::harness::slots::{FigureSlot, figure_slot_checks, paired, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section};
 use crate::model::added_mass::AddedMassModel;
@@ -22,6 +21,7 @@ use crate::model::readings::CfrpStacking;
 use crate::model::stress::ply_stress_weights;
 use crate::numfmt::{percent, sig};
 use crate::paper::{self, Paper};
+use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{History, simulate, solver};
 

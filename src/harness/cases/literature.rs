@@ -23,11 +23,11 @@
 
 use crate::error::{HarnessError, InputError};
 use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
-use crate::harness::reference::{PrintedValue, ReferenceStore, ReferenceTable};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::laminate::{Lamina, Laminate};
 use crate::model::plate::{Mode, Plate};
 use crate::numfmt::{percent, sig};
+use crate::reference::{PrintedValue, ReferenceStore, ReferenceTable};
 use std::f64::consts::PI;
 
 pub const NAME: &str = "literature";

@@ -10,7 +10,6 @@ use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
-use crate::harness::reference::ReferenceStore;
 use crate::harness::rounding::lamina_rounding_hz;
 use crate::harness::slots::{FigureSlot, figure_point_checks, paired, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
@@ -23,6 +22,7 @@ use crate::model::readings::CfrpStacking;
 use crate::model::two_step::two_step;
 use crate::numfmt::sig;
 use crate::paper::{self, Paper};
+use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{simulate, solver};
 

@@ -14,7 +14,6 @@ use crate::harness::curves::{Curve, history_curve, metrics_table};
 use crate::harness::figure::{Figure, Panel, history_series};
 use crate::harness::parting::{parting_check, parting_times};
 use crate::harness::prose::{Prose, ProseValue};
-use crate::harness::reference::ReferenceStore;
 use crate::harness::slots::{FigureSlot, figure_slot_checks, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Interpretation, ReadingScore, Section};
 use crate::model::daa1::ModalSystem;
@@ -22,6 +21,7 @@ use crate::model::rayleigh::piston_added_mass_kg_per_m2;
 use crate::model::taylor::cavitation_time_s;
 use crate::numfmt::{percent, sig};
 use crate::paper;
+use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{History, Sample, simulate, solver};
 

@@ -11,7 +11,6 @@ use crate::harness::curves::{Curve, history_curve, metrics, metrics_table};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::parting_check;
 use crate::harness::prose::Prose;
-use crate::harness::reference::ReferenceStore;
 use crate::harness::slots::{FigureSlot, figure_slot_checks, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::added_mass::AddedMassModel;
@@ -20,6 +19,7 @@ use crate::model::fluid::Fluid;
 use crate::model::plate::{Mode, Plate};
 use crate::numfmt::{percent, sig};
 use crate::paper::{self, Paper};
+use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{History, Sample, simulate, solver};
 

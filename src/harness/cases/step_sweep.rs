@@ -9,7 +9,6 @@ use crate::harness::compare::{Check, CheckList, Relation, Tolerance};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
-use crate::harness::reference::ReferenceStore;
 use crate::harness::slots::{FigureSlot, figure_point_checks, read_digitized_first};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::added_mass::AddedMassModel;
@@ -18,6 +17,7 @@ use crate::model::fluid::Fluid;
 use crate::model::incident::IncidentWave;
 use crate::numfmt::sig;
 use crate::paper::{self, Paper};
+use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{simulate, solver};
 

@@ -7,7 +7,6 @@
 
 use crate::error::HarnessError;
 use crate::harness::compare::{Check, CheckList, Expected, Tolerance};
-use crate::harness::reference::{PrintedValue, ReferenceStore};
 use crate::harness::{Block, CaseOutput, Interpretation, ReadingScore, Section, Table};
 use crate::model::fluid::Fluid;
 use crate::model::readings::CfrpStacking;
@@ -15,6 +14,7 @@ use crate::model::similitude::{SimilitudeConstants, shock_factor};
 use crate::model::taylor::transferred_impulse_pa_s;
 use crate::numfmt::sig;
 use crate::paper::{self, Paper};
+use crate::reference::{PrintedValue, ReferenceStore};
 
 pub const NAME: &str = "table4";
 pub const TITLE: &str = "Table 4: TNT load cases, FSI parameter and transferred impulse";

@@ -21,7 +21,6 @@ use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
 use crate::harness::curves::{Curve, metrics_table};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::output::Table;
-use crate::harness::reference::ReferenceStore;
 use crate::harness::{Block, CaseOutput, Section};
 use crate::model::daa1::ModalSystem;
 use crate::model::incident::IncidentWave;
@@ -29,6 +28,7 @@ use crate::model::rayleigh::piston_added_mass_kg_per_m2;
 use crate::model::retarded::{RetardedSample, kernel_pa_s_per_m};
 use crate::numfmt::{percent, sig};
 use crate::paper::{self, Paper};
+use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{History, simulate, solver};
 

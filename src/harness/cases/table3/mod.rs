@@ -12,7 +12,6 @@ use crate::error::{HarnessError, InputError};
 use crate::harness::claims::Claim;
 use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
 use crate::harness::prose::Prose;
-use crate::harness::reference::{PrintedValue, ReferenceStore, ReferenceTable};
 use crate::harness::rounding::{frequencies, lamina_rounding_hz};
 use crate::harness::slots::LSDYNA_REL_TOL;
 use crate::harness::{
@@ -26,6 +25,7 @@ use crate::model::readings::{
 };
 use crate::numfmt::{percent, sig};
 use crate::paper::{self, Paper};
+use crate::reference::{PrintedValue, ReferenceStore, ReferenceTable};
 
 mod exact_added_mass;
 mod navier_cost;
