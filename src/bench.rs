@@ -147,6 +147,7 @@ fn time_runs(
     let mut last = None;
     let control = crate::simulate::RunControl {
         threads,
+        cancel: Some(crate::files::interrupt::flag()),
         ..Default::default()
     };
     for _ in 0..repeats.max(1) {

@@ -531,6 +531,7 @@ fn simulate_command(
     let progress = |done: u64, _total: u64| bar.set_position(done);
     let control = RunControl {
         progress: Some(&progress),
+        cancel: Some(undex_daa::files::interrupt::flag()),
         // The output-to-output stepping runs on one thread, so the core count (cgroup reads:
         // 50–80 µs of a 2–3 ms run here) is asked only for the step loops that use it.
         threads: if simulate::at_output_interval(&solver) {

@@ -264,7 +264,10 @@ fn point_with(
         &system,
         &inputs.solver,
         &[],
-        RunControl::default(),
+        RunControl {
+            cancel: Some(crate::files::interrupt::flag()),
+            ..RunControl::default()
+        },
         |_, _| Ok(()),
     )?;
     let decay_time_s = wave.decay_time_s();

@@ -62,6 +62,12 @@ pub fn requested() -> bool {
     REQUESTED.load(Ordering::Relaxed)
 }
 
+/// The flag itself, set by SIGINT/SIGTERM once [`install`]ed: what the commands hand to the
+/// runs they start ([`crate::simulate::RunControl::cancel`]).
+pub fn flag() -> &'static AtomicBool {
+    &REQUESTED
+}
+
 /// A temporary file the watchdog removes if it ends the process.
 pub(crate) fn register_temporary(path: &Path) {
     if let Ok(mut t) = TEMPORARY.lock() {

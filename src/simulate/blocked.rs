@@ -185,7 +185,7 @@ fn run_blocks(
             record(sample_of(system, o, pi, n as f64 * dt), o[ENERGY], summary)?;
         }
         n0 += len;
-        if crate::files::interrupt::requested() {
+        if control.cancelled() {
             return Err(SimulationError::Interrupted { t_s: t_end });
         }
         if let Some(progress) = control.progress {
@@ -288,7 +288,7 @@ pub(super) fn run_at_output_interval(
                 }
             }
             done += len;
-            if crate::files::interrupt::requested() {
+            if control.cancelled() {
                 return Err(SimulationError::Interrupted {
                     t_s: (n0 + done) as f64 * dt,
                 });
@@ -363,7 +363,7 @@ pub(super) fn run_at_output_interval(
             (w_prev, v_prev) = (w, v);
         }
         i0 += len;
-        if crate::files::interrupt::requested() {
+        if control.cancelled() {
             return Err(SimulationError::Interrupted { t_s: t_end });
         }
         if let Some(progress) = control.progress {

@@ -203,7 +203,7 @@ pub fn decay_warning(plate: &crate::model::plate::Plate, decay_time_s: f64) -> O
     })
 }
 
-/// Optional feedback for long runs.
+/// Optional feedback for long runs, and their cancellation.
 #[derive(Default, Clone, Copy)]
 pub struct RunControl<'a> {
     /// Called now and then with (steps done, steps in all).
@@ -212,6 +212,18 @@ pub struct RunControl<'a> {
     /// mode groups; the modal states do not depend on it, the outputs' sums over the modes only
     /// by rounding (their order).
     pub threads: usize,
+    /// Polled with the progress: once set, the run ends with [`SimulationError::Interrupted`]
+    /// (the commands pass the signal flag, [`crate::files::interrupt::flag`]; none: the run
+    /// is not cancelled).
+    pub cancel: Option<&'a std::sync::atomic::AtomicBool>,
+}
+
+impl RunControl<'_> {
+    /// Whether the run was asked to stop.
+    pub fn cancelled(&self) -> bool {
+        self.cancel
+            .is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
+    }
 }
 
 /// Steps between two polls of the interrupt flag, the finiteness guard and the progress callback
@@ -487,7 +499,7 @@ pub fn run(
                     t_s: t_next,
                 });
             }
-            if crate::files::interrupt::requested() {
+            if control.cancelled() {
                 return Err(SimulationError::Interrupted { t_s: t_next });
             }
             if let Some(progress) = control.progress {
@@ -605,7 +617,7 @@ fn run_exact_at_output_interval(
         }
         best = best.max(summary.peak_abs_deflection_m);
         (w_prev, v_prev) = (w, v);
-        if crate::files::interrupt::requested() {
+        if control.cancelled() {
             return Err(SimulationError::Interrupted { t_s: t_next });
         }
         if poll && let Some(progress) = control.progress {

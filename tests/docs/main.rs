@@ -189,3 +189,26 @@ fn the_lower_layers_import_nothing_of_the_harness_the_report_or_the_cli() {
         found.join("\n")
     );
 }
+
+/// The model, the schemes and the runs are cancelled through their run control, never by
+/// reading the process's signal flag (`files::interrupt`) themselves.
+#[test]
+fn the_runs_are_cancelled_through_their_run_control_only() {
+    let mut files = Vec::new();
+    for part in ["src/model", "src/schemes", "src/simulate"] {
+        rust_files(&root().join(part), &mut files);
+    }
+    let readers: Vec<String> = files
+        .iter()
+        .filter(|f| {
+            std::fs::read_to_string(f).unwrap().lines().any(|l| {
+                l.split("//")
+                    .next()
+                    .unwrap_or("")
+                    .contains("interrupt::requested")
+            })
+        })
+        .map(|f| f.strip_prefix(root()).unwrap_or(f).display().to_string())
+        .collect();
+    assert!(readers.is_empty(), "read the signal flag: {readers:?}");
+}

@@ -618,3 +618,33 @@ fn blocked_runs_equal_the_mode_by_mode_loop_on_one_and_two_threads() {
         }
     }
 }
+
+/// A run whose control's cancel flag is set ends with `Interrupted` at its first poll, on the
+/// blocked loops and on the step loop (RK4), and runs to the end without it.
+#[test]
+fn a_run_is_cancelled_through_its_run_control() {
+    use std::sync::atomic::AtomicBool;
+    use undex_daa::simulate::{RunControl, SimulationError, run as run_streamed};
+    let system = rigid_system();
+    for scheme in [Scheme::Nsfd, Scheme::Exact, Scheme::Rk4] {
+        let mut sv = solver(scheme, 1e-7, 2e-3);
+        sv.output_every = 10;
+        let stop = AtomicBool::new(true);
+        let control = RunControl {
+            cancel: Some(&stop),
+            ..RunControl::default()
+        };
+        let r = run_streamed(&system, &sv, &[], control, |_, _| Ok(()));
+        assert!(
+            matches!(r, Err(SimulationError::Interrupted { .. })),
+            "{}: {r:?}",
+            scheme.name()
+        );
+        let go = AtomicBool::new(false);
+        let control = RunControl {
+            cancel: Some(&go),
+            ..RunControl::default()
+        };
+        assert!(run_streamed(&system, &sv, &[], control, |_, _| Ok(())).is_ok());
+    }
+}
