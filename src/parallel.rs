@@ -5,6 +5,53 @@
 //! itself, so the map always completes, on fewer threads.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::thread::{Scope, ScopedJoinHandle};
+
+/// Start a scoped worker thread, as [`std::thread::Builder::spawn_scoped`] does. The one place
+/// the crate starts its workers (this map and the blocked step loops of
+/// `src/simulate/blocked.rs`), so that a failed start can be injected in tests
+/// ([`refuse_spawns_on_this_thread`]).
+pub fn spawn_scoped<'scope, 'env, F, T>(
+    scope: &'scope Scope<'scope, 'env>,
+    f: F,
+) -> std::io::Result<ScopedJoinHandle<'scope, T>>
+where
+    F: FnOnce() -> T + Send + 'scope,
+    T: Send + 'scope,
+{
+    #[cfg(test)]
+    if SPAWNS_ALLOWED.with(|allowed| {
+        let left = allowed.get();
+        allowed.set(left.map(|n| n.saturating_sub(1)));
+        left == Some(0)
+    }) {
+        return Err(std::io::Error::other(
+            "thread start refused by a test (fault injection)",
+        ));
+    }
+    std::thread::Builder::new().spawn_scoped(scope, f)
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Fault injection: how many more threads this thread may start (none: no limit).
+    static SPAWNS_ALLOWED: std::cell::Cell<Option<usize>> = const { std::cell::Cell::new(None) };
+}
+
+/// Fault injection for tests: while `f` runs, [`spawn_scoped`] called on this thread starts
+/// `allowed` threads and then fails, as when the system's limit on threads is reached.
+#[cfg(test)]
+pub fn refuse_spawns_on_this_thread<R>(allowed: usize, f: impl FnOnce() -> R) -> R {
+    struct Reset;
+    impl Drop for Reset {
+        fn drop(&mut self) {
+            SPAWNS_ALLOWED.with(|a| a.set(None));
+        }
+    }
+    SPAWNS_ALLOWED.with(|a| a.set(Some(allowed)));
+    let _reset = Reset;
+    f()
+}
 
 /// `f(i)` for every `i` in `0..items`, on at most `threads` threads (the caller's among them),
 /// in item order. `f` is called exactly once per item.
@@ -25,7 +72,7 @@ pub fn map<T: Send>(items: usize, threads: usize, f: &(dyn Fn(usize) -> T + Sync
     std::thread::scope(|scope| {
         // Workers beyond the caller; any that cannot be spawned is simply not there.
         let workers: Vec<_> = (1..threads)
-            .filter_map(|_| std::thread::Builder::new().spawn_scoped(scope, work).ok())
+            .filter_map(|_| spawn_scoped(scope, work).ok())
             .collect();
         for (i, r) in work() {
             results[i] = Some(r);
@@ -96,6 +143,37 @@ mod tests {
             assert_eq!(calls.load(Ordering::Relaxed), 25);
         }
         assert!(map(0, 4, &|i| i).is_empty());
+    }
+
+    /// Issue 23: a thread that cannot be started is not an error; the caller works through the
+    /// items itself. Whether no worker starts or only some do, every item is done once, in order.
+    #[test]
+    fn a_failed_thread_start_leaves_the_map_complete() {
+        for allowed in [0, 1, 2] {
+            let caller = std::thread::current().id();
+            let on_caller = AtomicUsize::new(0);
+            let out = refuse_spawns_on_this_thread(allowed, || {
+                map(40, 4, &|i| {
+                    if std::thread::current().id() == caller {
+                        on_caller.fetch_add(1, Ordering::Relaxed);
+                    }
+                    i + 1
+                })
+            });
+            assert_eq!(
+                out,
+                (1..=40).collect::<Vec<_>>(),
+                "{allowed} threads allowed"
+            );
+            if allowed == 0 {
+                assert_eq!(on_caller.load(Ordering::Relaxed), 40, "all on the caller");
+            }
+            let r: Result<Vec<usize>, ()> =
+                refuse_spawns_on_this_thread(allowed, || try_map(10, 3, &|i| Ok(i)));
+            assert_eq!(r, Ok((0..10).collect()));
+        }
+        // The injection ends with its closure.
+        std::thread::scope(|s| assert!(spawn_scoped(s, || ()).is_ok()));
     }
 
     #[test]

@@ -43,18 +43,65 @@ pub fn install() {
                 while CRITICAL.load(Ordering::SeqCst) > 0 {
                     std::thread::sleep(Duration::from_millis(5));
                 }
-                let temporary = TEMPORARY.lock().map(|t| t.clone()).unwrap_or_default();
-                for path in temporary {
-                    let _ = std::fs::remove_file(path);
-                }
-                use std::io::Write as _;
-                let _ = writeln!(
-                    std::io::stderr(),
-                    "error: interrupted: stopped during a phase that does not poll for interrupts; no result is written"
-                );
-                std::process::exit(130);
+                end_interrupted(Ending::Unpolled);
             }
         });
+}
+
+/// Outputs put in place whole during this run (a file committed, a folder swapped in).
+static WRITTEN: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// Set by the first of the watchdog and the main thread to end the process after an interrupt.
+static ENDING: AtomicBool = AtomicBool::new(false);
+
+/// Where the process was when an interrupt ended it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ending {
+    /// The watchdog: a phase that does not poll was still running after [`GRACE`].
+    Unpolled,
+    /// The command had finished: the signal came after its last poll.
+    AfterLastPoll,
+}
+
+/// End the process after an interrupt, with exit status 130: remove the registered temporary
+/// files and say truthfully what is on disk (the outputs put in place whole, or none) and that
+/// the run was interrupted. Called by the watchdog and, when a command finished although a
+/// signal came after its last poll, by the binary; whichever comes first ends the process.
+pub fn end_interrupted(ending: Ending) -> ! {
+    if ENDING.swap(true, Ordering::SeqCst) {
+        // The other caller is ending the process.
+        loop {
+            std::thread::park();
+        }
+    }
+    let temporary = TEMPORARY.lock().map(|t| t.clone()).unwrap_or_default();
+    for path in temporary {
+        let _ = std::fs::remove_file(path);
+    }
+    let written: Vec<String> = WRITTEN
+        .lock()
+        .map(|w| w.iter().map(|p| p.display().to_string()).collect())
+        .unwrap_or_default();
+    let when = match ending {
+        Ending::Unpolled => "stopped during a phase that does not poll for interrupts",
+        Ending::AfterLastPoll => "the signal came after the command's last check for it",
+    };
+    let what = match (written.len(), ending) {
+        (0, Ending::Unpolled) => "no result is written".to_string(),
+        (0, Ending::AfterLastPoll) => "what it printed is complete".to_string(),
+        (1, _) => format!("{} is written whole", written[0]),
+        _ => format!("{} are written whole", written.join(", ")),
+    };
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr(), "error: interrupted: {when}; {what}");
+    std::process::exit(130);
+}
+
+/// An output is in place, whole (a committed file, a swapped-in folder): what
+/// [`end_interrupted`] names.
+pub(crate) fn note_written(path: &Path) {
+    if let Ok(mut w) = WRITTEN.lock() {
+        w.push(path.to_path_buf());
+    }
 }
 
 /// Whether an interrupt was requested.

@@ -196,7 +196,13 @@ impl OutputFile {
     /// Finish: flush, and put the temporary file in place of the target (module doc): swapped
     /// with the previous output that was checked, or moved in where there was none. Refused,
     /// with the target left as it is, if another file has taken its place during the run.
-    pub fn commit(mut self) -> Result<PathBuf, OutputError> {
+    pub fn commit(self) -> Result<PathBuf, OutputError> {
+        let placed = self.put_in_place()?;
+        super::interrupt::note_written(&placed);
+        Ok(placed)
+    }
+
+    fn put_in_place(mut self) -> Result<PathBuf, OutputError> {
         self.temp
             .as_file_mut()
             .flush()

@@ -541,6 +541,7 @@ pub fn write_folder(
     test_pause("carried");
     if !exists {
         std::fs::rename(&staging, &target).map_err(|e| OutputError::write(&target, e))?;
+        super::interrupt::note_written(&target);
         return Ok(Written {
             folder: target,
             warnings,
@@ -561,6 +562,7 @@ pub fn write_folder(
             target.display()
         ));
     }
+    super::interrupt::note_written(&target);
     test_pause("swapped");
     // The old folder is now at the staging path: what the user saved into it during the swap
     // goes to the new folder; then our paths go.

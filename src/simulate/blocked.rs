@@ -50,21 +50,20 @@ pub(super) fn run(
             .filter_map(|mut part| {
                 let (to_worker, jobs) = channel::<Job>();
                 let (to_main, from_worker) = channel::<Done>();
-                std::thread::Builder::new()
-                    .spawn_scoped(scope, move || {
-                        for (load, first_output, every) in jobs {
-                            let sums = part.advance(&load, first_output, every);
-                            let steps = part.step_deflections().to_vec();
-                            if to_main
-                                .send((sums, steps, part.first_non_finite()))
-                                .is_err()
-                            {
-                                break;
-                            }
+                crate::parallel::spawn_scoped(scope, move || {
+                    for (load, first_output, every) in jobs {
+                        let sums = part.advance(&load, first_output, every);
+                        let steps = part.step_deflections().to_vec();
+                        if to_main
+                            .send((sums, steps, part.first_non_finite()))
+                            .is_err()
+                        {
+                            break;
                         }
-                    })
-                    .ok()
-                    .map(|_| (to_worker, from_worker))
+                    }
+                })
+                .ok()
+                .map(|_| (to_worker, from_worker))
             })
             .collect();
         if workers.len() < wanted

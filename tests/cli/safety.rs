@@ -294,6 +294,56 @@ fn a_kill_at_any_moment_leaves_a_complete_report_and_loses_nothing() {
     }
 }
 
+/// Issue 23: a SIGTERM that came after `validate`'s last poll (during the folder swap, which
+/// the watchdog lets finish) was ignored: exit 0, as if the run had ended by itself. Now the
+/// report is complete, the run ends with exit 130, and the message names the folder written
+/// whole instead of saying that nothing was written.
+#[cfg(unix)]
+#[test]
+fn a_signal_after_the_last_poll_ends_with_130_and_names_the_complete_report() {
+    use std::io::{BufRead, BufReader, Read};
+    let dir = tempfile::tempdir().unwrap();
+    let reference = dir.path().join("reference");
+    assert_written(&validate(&reference));
+    let report = dir.path().join("report");
+    assert_written(&validate(&report));
+    write(&report, "VALIDATION.md", "previous report\n");
+    let mut child = bin()
+        .args(["validate", "--case", LIGHT_CASE])
+        .arg("--out")
+        .arg(&report)
+        .env("UNDEX_DAA_TEST_PAUSE_AT", "swapped")
+        .env("UNDEX_DAA_TEST_PAUSE_MS", "1500")
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    while line.trim_end() != "paused at swapped" {
+        line.clear();
+        assert!(err.read_line(&mut line).unwrap() > 0, "never paused");
+    }
+    let status = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let mut rest = String::new();
+    err.read_to_string(&mut rest).unwrap();
+    let code = child.wait().unwrap().code();
+    assert_eq!(code, Some(130), "stderr: {rest}");
+    assert!(
+        rest.contains("interrupted") && rest.contains("written whole") && rest.contains("report"),
+        "the message names the complete report: {rest}"
+    );
+    assert!(!rest.contains("no result is written"), "{rest}");
+    assert_eq!(
+        tree(&report),
+        tree(&reference),
+        "the report is the complete new one"
+    );
+}
+
 #[cfg(unix)]
 #[test]
 fn simulate_out_writes_regular_files_only_and_replaces_only_its_own_output() {

@@ -619,6 +619,41 @@ fn blocked_runs_equal_the_mode_by_mode_loop_on_one_and_two_threads() {
     }
 }
 
+/// Issue 23: a worker thread that cannot be started (the system's limit on threads) is not an
+/// error: the blocked run steps every group on the calling thread, and gives the bits of a
+/// one-thread run, whether none or only some of the workers started.
+#[test]
+fn a_failed_thread_start_falls_back_to_one_thread() {
+    use undex_daa::parallel::refuse_spawns_on_this_thread;
+    use undex_daa::simulate::{RunControl, run as run_streamed};
+    let system = cfrp(12, AddedMassModel::Greenspon);
+    for (scheme, every) in [(Scheme::Nsfd, 1), (Scheme::Exact, 7)] {
+        let mut sv = solver(scheme, 1e-7, 1e-3);
+        (sv.output_every, sv.exact_output_interval) = (every, false);
+        let collect = |threads: usize| {
+            let mut samples = Vec::new();
+            let control = RunControl {
+                threads,
+                ..RunControl::default()
+            };
+            let summary = run_streamed(&system, &sv, &[], control, |s, _| {
+                samples.push(*s);
+                Ok(())
+            })
+            .unwrap();
+            (summary.peak_time_s, summary.peak_abs_deflection_m, samples)
+        };
+        let one_thread = collect(1);
+        for (threads, allowed) in [(2, 0), (3, 0), (3, 1)] {
+            let fallback = refuse_spawns_on_this_thread(allowed, || collect(threads));
+            assert!(
+                fallback == one_thread,
+                "{scheme:?}: {threads} threads with {allowed} started differ from one thread"
+            );
+        }
+    }
+}
+
 /// A run whose control's cancel flag is set ends with `Interrupted` at its first poll, on the
 /// blocked loops and on the step loop (RK4), and runs to the end without it.
 #[test]
