@@ -10,7 +10,9 @@
 //! ```
 //! Discretization: the plate is cut into nx × ny equal cells; ψ is sampled at the cell centres
 //! and the 1/r kernel is integrated exactly over each cell (closed form
-//! ∫∫ dx dy / r = x ln(y + r) + y ln(x + r)), so the singular self-cell is exact. The mode shapes
+//! ∫∫ dx dy / r = x ln(y + r) + y ln(x + r)), so the singular self-cell is exact; cells farther
+//! than 32 cells take the cell-average Taylor series of 1/r to 6th order instead (more accurate
+//! there than the corner formula, which loses digits to cancellation). The mode shapes
 //! are separable, ψ = X(x)·Y(y), so the four-fold sum factors into 1D correlations of the shape
 //! samples and one pass over a quadrant of the kernel:
 //!
@@ -78,7 +80,8 @@ fn antiderivative(x: f64, y: f64) -> f64 {
 }
 
 /// Kernel quadrants of at most this many cells are kept for the process (8 bytes a cell: the
-/// 1012 × 1012 grid of the paper's 144-mode plates is 8 MB); larger ones are computed each time.
+/// 1012 × 1012 grid of the paper's 144-mode plates is 8 MB); larger ones are streamed through
+/// the kernel pass ([`kernel_pass`]) and never held whole.
 const KEPT_QUADRANT_CELLS: usize = 1 << 21;
 
 /// K(d, e) = ∫∫ 1/r over the cell whose centre is (d·hx, e·hy) from the field point, d, e ≥ 0,
@@ -88,55 +91,128 @@ const KEPT_QUADRANT_CELLS: usize = 1 << 21;
 fn unit_kernel_quadrant(nx: usize, ny: usize, hx: f64, hy: f64) -> Arc<Vec<f64>> {
     let aspect = hx / hy;
     let compute = || Arc::new(kernel_quadrant(nx, ny, aspect, 1.0));
-    if nx * ny > KEPT_QUADRANT_CELLS {
-        return compute();
-    }
     static KEPT: Recent<(usize, usize, u64), Arc<Vec<f64>>> = Recent::new(3);
     KEPT.get_or_compute((nx, ny, aspect.to_bits()), compute)
 }
 
-/// K(d, e) for cells hx × hy, row-major (d·ny + e) \[m\].
+/// Cells closer than this many of the larger cell side to the field point take the exact
+/// corner formula; farther ones the far-field series [`far_cell_integral`]. At this distance the
+/// series' first omitted (8th-order) term is below 4e-16 of the value, while the corner
+/// formula's four-term difference of antiderivatives of size ~R·ln R loses digits to
+/// cancellation (about 1e-13 of the value here, 1e-9 at 4000 cells).
+const NEAR_FIELD_CELLS: f64 = 32.0;
+
+/// K(d, e) for cells hx × hy, row-major (d·ny + e) \[m\]: near cells (centre within
+/// [`NEAR_FIELD_CELLS`] of the larger side) by the corner formula F(d+½, e+½) − F(d−½, e+½) −
+/// F(d+½, e−½) + F(d−½, e−½) with F the antiderivative, exact including the singular self-cell;
+/// the others by the far-field series. The near cells are the bits of the corner-grid formula
+/// this function used everywhere before (`tests`: it lost up to 1e-10 of the value to
+/// cancellation 150 cells out).
 fn kernel_quadrant(nx: usize, ny: usize, hx: f64, hy: f64) -> Vec<f64> {
-    // The antiderivative F on the (nx + 1) × (ny + 1) grid of cell corners, two rows at a time
-    // (F rows d and d + 1 give K row d). On square cells F is symmetric: row i is needed from
-    // column i − 1 on only, and K(e, d), e > d, comes from the same two rows (in the order of
-    // terms that F(j, i) = F(i, j) gives it).
-    let corner = |i: usize, j: usize| antiderivative((i as f64 - 0.5) * hx, (j as f64 - 0.5) * hy);
-    let symmetric = nx == ny && hx == hy;
-    let first_column = |i: usize| if symmetric { i.saturating_sub(1) } else { 0 };
-    let mut lower: Vec<f64> = (0..=ny).map(|j| corner(0, j)).collect();
-    let mut upper = vec![0.0; ny + 1];
     let mut k = vec![0.0; nx * ny];
-    // K(e, d) of a band of BAND rows d, `band[(d − d0)·ny + e]`, written to column d of K in
-    // runs of BAND (cache lines, not one row per value).
-    const BAND: usize = 64;
-    let mut band = vec![0.0; if symmetric { BAND * ny } else { 0 }];
-    for d0 in (0..nx).step_by(BAND) {
-        let d1 = (d0 + BAND).min(nx);
-        for d in d0..d1 {
-            let from = first_column(d + 1);
-            for (j, u) in upper.iter_mut().enumerate().skip(from) {
-                *u = corner(d + 1, j);
-            }
-            let first = if symmetric { d } else { 0 };
-            for e in first..ny {
-                k[d * ny + e] = upper[e + 1] - lower[e + 1] - upper[e] + lower[e];
-                if symmetric {
-                    band[(d - d0) * ny + e] = upper[e + 1] - upper[e] - lower[e + 1] + lower[e];
-                }
-            }
-            std::mem::swap(&mut lower, &mut upper);
+    kernel_rows(0, ny, hx, hy, &mut k);
+    k
+}
+
+/// Rows d0, d0 + 1, … of [`kernel_quadrant`] (as many as `rows` holds, ny values each).
+fn kernel_rows(d0: usize, ny: usize, hx: f64, hy: f64, rows: &mut [f64]) {
+    let corner = |i: usize, j: usize| antiderivative((i as f64 - 0.5) * hx, (j as f64 - 0.5) * hy);
+    let near = NEAR_FIELD_CELLS * hx.max(hy);
+    for (d, row) in rows
+        .chunks_exact_mut(ny)
+        .enumerate()
+        .map(|(i, row)| (d0 + i, row))
+    {
+        let x = d as f64 * hx;
+        // Cells e below `near_end` of this row lie within the near field.
+        let near_end = if x >= near {
+            0
+        } else {
+            (((near * near - x * x).sqrt() / hy).ceil() as usize).min(ny)
+        };
+        let (near_cells, far_cells) = row.split_at_mut(near_end);
+        for (e, cell) in near_cells.iter_mut().enumerate() {
+            *cell = corner(d + 1, e + 1) - corner(d, e + 1) - corner(d + 1, e) + corner(d, e);
         }
-        if symmetric {
-            for e in d0 + 1..ny {
-                // Rows e of K, columns d0 … min(d1, e) − 1 (below the diagonal).
-                for d in d0..d1.min(e) {
-                    k[e * ny + d] = band[(d - d0) * ny + e];
-                }
-            }
+        for (e, cell) in far_cells.iter_mut().enumerate() {
+            *cell = far_cell_integral(x, (near_end + e) as f64 * hy, hx, hy);
         }
     }
-    k
+}
+
+/// Rows of the kernel per block when a quadrant too large to keep is streamed through the
+/// kernel pass (64 rows of the 4356-cell grid of the 50-mode plate: 2.2 MB).
+const STREAMED_ROWS: usize = 64;
+
+/// Tᵀ = Kᵀ·Sᵀ (ny × pairs, column-major) for the unit quadrant K (nx × ny, row-major) of cells
+/// of aspect hx/hy and the pairs' correlations S (nx × pairs, column-major). A quadrant of at
+/// most [`KEPT_QUADRANT_CELLS`] is built whole and kept for the process; a larger one is never
+/// held whole: blocks of [`STREAMED_ROWS`] rows are computed and multiplied in turn, so the
+/// 50-mode plate's 4356² quadrant (152 MB) is held 2 MB at a time.
+fn kernel_pass(
+    nx: usize,
+    ny: usize,
+    hx: f64,
+    hy: f64,
+    s_t: nalgebra::DMatrixView<f64>,
+) -> DMatrix<f64> {
+    if nx * ny <= KEPT_QUADRANT_CELLS {
+        let kernel = unit_kernel_quadrant(nx, ny, hx, hy);
+        return nalgebra::DMatrixView::from_slice(&kernel, ny, nx) * s_t;
+    }
+    streamed_kernel_pass(nx, ny, hx / hy, s_t)
+}
+
+/// [`kernel_pass`] of a quadrant computed in row blocks, never whole.
+fn streamed_kernel_pass(
+    nx: usize,
+    ny: usize,
+    aspect: f64,
+    s_t: nalgebra::DMatrixView<f64>,
+) -> DMatrix<f64> {
+    let mut product = DMatrix::zeros(ny, s_t.ncols());
+    let mut block = vec![0.0; STREAMED_ROWS * ny];
+    for d0 in (0..nx).step_by(STREAMED_ROWS) {
+        let rows = STREAMED_ROWS.min(nx - d0);
+        let block = &mut block[..rows * ny];
+        kernel_rows(d0, ny, aspect, 1.0, block);
+        let k_t = nalgebra::DMatrixView::from_slice(block, ny, rows);
+        product.gemm(1.0, &k_t, &s_t.rows(d0, rows), 1.0);
+    }
+    product
+}
+
+/// ∫∫ 1/r over the hx × hy cell centred at (x, y), far from the origin: the cell area times the
+/// cell average of 1/r, from its Taylor series about the centre (odd terms cancel),
+///
+/// ```text
+/// ⟨f⟩ = Σ_{j,k even} ∂ˣʲ∂ʸᵏ f · (hx/2)ʲ (hy/2)ᵏ / (j! k! (j+1)(k+1)),   f = 1/R,
+/// ∂ˣʲ∂ʸᵏ (1/R) = P_jk(x, y) / R^(2(j+k)+1)
+/// ```
+///
+/// to 6th order in h/R (P_jk derived with sympy); the first omitted term is about
+/// 4e-4·(h/R)⁸ of the value. Written symmetrically: swapping (x, hx) with (y, hy) gives the
+/// same bits.
+#[inline]
+fn far_cell_integral(x: f64, y: f64, hx: f64, hy: f64) -> f64 {
+    let r2 = x * x + y * y;
+    let inv_r2 = 1.0 / r2;
+    let (u2, v2) = (x * x * inv_r2, y * y * inv_r2);
+    let (a, b) = (hx * hx * inv_r2, hy * hy * inv_r2);
+    let (u4, v4, uv) = (u2 * u2, v2 * v2, u2 * v2);
+    let (u6, v6, u4v2, u2v4) = (u4 * u2, v4 * v2, u4 * v2, u2 * v4);
+    let second = (a * (2.0 * u2 - v2) + b * (2.0 * v2 - u2)) * (1.0 / 24.0);
+    let fourth = (a * a * (24.0 * u4 - 72.0 * uv + 9.0 * v4)
+        + b * b * (24.0 * v4 - 72.0 * uv + 9.0 * u4))
+        * (1.0 / 1920.0)
+        + a * b * (81.0 * uv - 12.0 * (u4 + v4)) * (1.0 / 576.0);
+    let sixth = (a * a * a * (720.0 * u6 - 5400.0 * u4v2 + 4050.0 * u2v4 - 225.0 * v6)
+        + b * b * b * (720.0 * v6 - 5400.0 * u2v4 + 4050.0 * u4v2 - 225.0 * u6))
+        * (1.0 / 322560.0)
+        + (a * a * b * (-360.0 * u6 + 5220.0 * u4v2 - 4545.0 * u2v4 + 270.0 * v6)
+            + b * b * a * (-360.0 * v6 + 5220.0 * u2v4 - 4545.0 * u4v2 + 270.0 * u6))
+            * (1.0 / 46080.0);
+    hx * hy * inv_r2.sqrt() * (1.0 + (second + (fourth + sixth)))
 }
 
 /// S(d) = Σ_k u(k + d)·v(k) + [d > 0] Σ_k u(k)·v(k + d): the correlation folded onto d ≥ 0,
@@ -247,7 +323,6 @@ fn separable_entries_kg(
 ) -> Vec<f64> {
     let (nx, ny) = (x_shapes[0].len(), y_shapes[0].len());
     let (hx, hy) = (length_x_m / nx as f64, length_y_m / ny as f64);
-    let kernel = unit_kernel_quadrant(nx, ny, hx, hy);
     let key = |a: usize, b: usize| (a.min(b), a.max(b));
     let (cx, cy) = (Correlator::new(x_shapes), Correlator::new(y_shapes));
     let mut sx: HashMap<(usize, usize), Vec<f64>> = HashMap::new();
@@ -262,9 +337,8 @@ fn separable_entries_kg(
     // kernel and of the pairs' correlations laid side by side.
     let x_pairs: Vec<(usize, usize)> = sx.keys().copied().collect();
     let stacked: Vec<f64> = x_pairs.iter().flat_map(|p| sx[p].iter().copied()).collect();
-    let kernel_t = nalgebra::DMatrixView::from_slice(&kernel, ny, nx);
     let s_t = nalgebra::DMatrixView::from_slice(&stacked, nx, x_pairs.len());
-    let product = kernel_t * s_t;
+    let product = kernel_pass(nx, ny, hx, hy, s_t);
     let t: HashMap<(usize, usize), &[f64]> = x_pairs
         .iter()
         .enumerate()
@@ -385,13 +459,35 @@ pub fn work_estimate(modes: &[Mode], whole: bool) -> f64 {
     1.3 * (x_pairs * nx as f64 * ny as f64 + entries * ny as f64 + (nx * ny) as f64 * 30.0)
 }
 
-/// Bytes the finest grid's kernel takes while [`modal_added_mass`] or [`diagonal_added_mass`]
-/// runs, bounded above: the kernel quadrant is 8 bytes a cell, counted twice here for the rest
-/// (`modes` at `modes = 50`, a 4356 × 4356 grid, peaked at 191 MB for the whole process against
-/// the 304 MB estimated).
-pub fn memory_estimate_bytes(modes: &[Mode]) -> f64 {
+/// Bytes the finest grid takes while [`modal_added_mass`] (`whole`) or [`diagonal_added_mass`]
+/// runs, estimated: the kernel (the whole quadrant when it is kept, else a block of
+/// [`STREAMED_ROWS`] rows), the x-factor pairs' correlations and their kernel pass, the y-factor
+/// pairs' correlations, each counted twice for the copies made on the way, and the factors'
+/// spectra (complex, of the padded length). Measured peaks of the whole process, whose base is
+/// 6 MB: `modes` at `modes = 50` (4356 × 4356 cells) 45 MB, 39 MB above the base, against
+/// 41 MB estimated here; `modes --coupled` at 20 (1716 × 1716, whole) 27 MB, 21 MB above the
+/// base, against 22 MB.
+pub fn memory_estimate_bytes(modes: &[Mode], whole: bool) -> f64 {
     let (nx, ny) = cells_for(modes);
-    16.0 * (nx + 1) as f64 * (ny + 1) as f64
+    let distinct = |v: Vec<u32>| {
+        let mut v = v;
+        v.sort_unstable();
+        v.dedup();
+        v.len() as f64
+    };
+    let (xs, ys) = (
+        distinct(modes.iter().map(|m| m.m).collect()),
+        distinct(modes.iter().map(|m| m.n).collect()),
+    );
+    let pairs = |k: f64| if whole { k * (k + 1.0) / 2.0 } else { k };
+    let kernel = if nx * ny <= KEPT_QUADRANT_CELLS {
+        (nx * ny) as f64
+    } else {
+        (STREAMED_ROWS * ny) as f64
+    };
+    let padded = |n: usize| (2 * n).next_power_of_two() as f64;
+    16.0 * (kernel + pairs(xs) * (nx + ny) as f64 + pairs(ys) * ny as f64)
+        + 16.0 * (xs * padded(nx) + ys * padded(ny))
 }
 
 /// The finest grid for a mode set: [`CELLS_PER_HALF_WAVE`] cells per half-wave of the highest
@@ -508,22 +604,129 @@ mod tests {
         );
     }
 
-    /// The two-row, banded quadrant is the corner-grid formula to the bit, on square cells
-    /// (half the corners, the lower triangle from the band, two bands and a partial one) and on
-    /// oblong ones.
+    /// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n): the quadrature oracle.
+    fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+        (0..n)
+            .map(|i| {
+                let mut t = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+                loop {
+                    let (mut p0, mut p1) = (1.0, t);
+                    for k in 2..=n {
+                        let p2 = ((2 * k - 1) as f64 * t * p1 - (k - 1) as f64 * p0) / k as f64;
+                        (p0, p1) = (p1, p2);
+                    }
+                    let dp = n as f64 * (t * p1 - p0) / (t * t - 1.0);
+                    let step = p1 / dp;
+                    t -= step;
+                    if step.abs() < 1e-16 {
+                        return (t, 2.0 / ((1.0 - t * t) * dp * dp));
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// The quadrant is the exact corner formula to the bit in the near field, and the far-field
+    /// series agrees with a 10 × 10-point Gauss–Legendre quadrature of 1/r over the cell (an
+    /// independent oracle: the integrand is smooth there) to 3e-15; the corner formula itself
+    /// loses digits to cancellation far out (measured and printed). On square cells the series
+    /// is symmetric to the bit; oblong cells (the unit quadrant's aspect) are covered too.
     #[test]
-    fn the_kernel_quadrant_is_the_corner_grid_formula() {
-        for (nx, ny, hx, hy) in [(150, 150, 0.01, 0.01), (40, 30, 0.02, 0.01)] {
+    fn the_kernel_quadrant_is_the_corner_formula_near_and_the_quadrature_far() {
+        let nodes = gauss_legendre(10);
+        for (nx, ny, hx, hy) in [
+            (150, 150, 1.0, 1.0),
+            (300, 120, 0.4, 1.0),
+            (40, 90, 1.0, 0.3),
+        ] {
             let f =
                 |i: usize, j: usize| antiderivative((i as f64 - 0.5) * hx, (j as f64 - 0.5) * hy);
             let k = kernel_quadrant(nx, ny, hx, hy);
+            let near = NEAR_FIELD_CELLS * f64::max(hx, hy);
+            let (mut worst_series, mut worst_corner, mut far) = (0.0f64, 0.0f64, 0);
             for d in 0..nx {
                 for e in 0..ny {
-                    let expected = f(d + 1, e + 1) - f(d, e + 1) - f(d + 1, e) + f(d, e);
-                    assert_eq!(k[d * ny + e].to_bits(), expected.to_bits(), "({d}, {e})");
+                    let (x, y) = (d as f64 * hx, e as f64 * hy);
+                    let corners = f(d + 1, e + 1) - f(d, e + 1) - f(d + 1, e) + f(d, e);
+                    if x.hypot(y) < near - 1e-9 {
+                        assert_eq!(
+                            k[d * ny + e].to_bits(),
+                            corners.to_bits(),
+                            "near ({d}, {e})"
+                        );
+                        continue;
+                    }
+                    if (d + e) % 5 != 0 {
+                        continue;
+                    }
+                    far += 1;
+                    // Compensated (Neumaier) sum of the 100 node values.
+                    let (mut sum, mut carry) = (0.0f64, 0.0f64);
+                    for &(s, ws) in &nodes {
+                        for &(t, wt) in &nodes {
+                            let (px, py) = (x + 0.5 * hx * s, y + 0.5 * hy * t);
+                            let term = ws * wt / px.hypot(py);
+                            let next = sum + term;
+                            carry += if sum.abs() >= term.abs() {
+                                (sum - next) + term
+                            } else {
+                                (term - next) + sum
+                            };
+                            sum = next;
+                        }
+                    }
+                    let quadrature = 0.25 * hx * hy * (sum + carry);
+                    worst_series = worst_series.max((k[d * ny + e] / quadrature - 1.0).abs());
+                    worst_corner = worst_corner.max((corners / quadrature - 1.0).abs());
+                }
+            }
+            println!(
+                "{nx} x {ny} cells {hx} x {hy}: {far} far cells, series within {worst_series:.1e} of the quadrature, corner formula within {worst_corner:.1e}"
+            );
+            assert!(far > 200, "{far} far cells checked");
+            // The series' truncation (below 4e-16 at the near-field edge) plus the rounding of
+            // its dozen operations and of the quadrature (measured worst 1.3e-15); the corner
+            // formula is 1e-11 to 1e-10 off here.
+            assert!(
+                worst_series < 3e-15,
+                "series vs quadrature: {worst_series:e}"
+            );
+            if nx == ny && hx == hy {
+                for d in 0..nx {
+                    for e in 0..d {
+                        if (d as f64).hypot(e as f64) < near {
+                            continue;
+                        }
+                        assert_eq!(
+                            k[d * ny + e].to_bits(),
+                            k[e * ny + d].to_bits(),
+                            "({d}, {e})"
+                        );
+                    }
                 }
             }
         }
+    }
+
+    /// The streamed kernel pass (row blocks, never the whole quadrant) is the product with the
+    /// whole quadrant, to rounding, with a partial last block.
+    #[test]
+    fn the_streamed_kernel_pass_is_the_whole_product() {
+        let (nx, ny, aspect) = (3 * STREAMED_ROWS + 17, 150, 0.7);
+        let pairs = 5;
+        let s: Vec<f64> = (0..nx * pairs)
+            .map(|i| ((i * 7919) % 1000) as f64 / 1000.0 - 0.5)
+            .collect();
+        let s_t = nalgebra::DMatrixView::from_slice(&s, nx, pairs);
+        let kernel = kernel_quadrant(nx, ny, aspect, 1.0);
+        let whole = nalgebra::DMatrixView::from_slice(&kernel, ny, nx) * s_t;
+        let streamed = streamed_kernel_pass(nx, ny, aspect, s_t);
+        let scale = whole.amax();
+        let worst = (&whole - &streamed).amax() / scale;
+        assert!(
+            worst < 1e-14,
+            "streamed vs whole: {worst:e} of the largest entry"
+        );
     }
 
     #[test]

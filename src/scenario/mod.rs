@@ -317,7 +317,8 @@ impl Scenario {
             value: modes_per_direction.to_string(),
             expected,
         };
-        let bytes = crate::model::rayleigh::memory_estimate_bytes(&modes);
+        let bytes =
+            crate::model::rayleigh::memory_estimate_bytes(&modes, purpose != SetupFor::Modes);
         if bytes > MAX_SETUP_BYTES {
             return Err(too_many(format!(
                 "fewer modes: the exact added mass of {} modes needs a grid of {bytes:.1e} bytes, more than the limit of {MAX_SETUP_BYTES:.0e}; lower structure.modes",
