@@ -21,23 +21,31 @@ pub const NAME: &str = "timing";
 pub const TITLE: &str = "Table 5 and Sec. 2.1: NSFD against RK4 (machine-independent conclusions)";
 
 /// Max relative error of the centre deflection of `scheme` at the paper's step against the
-/// eigen-decomposition solution.
+/// eigen-decomposition solution, evaluated at the run's sample times (once for every scheme
+/// whose samples fall at the same times: `exact` keeps them).
 fn error_against_exact(
     sys: &ModalSystem,
     eig: &EigenSolution,
+    exact: &mut Vec<(f64, f64)>,
     scheme: Scheme,
     duration_s: f64,
 ) -> Result<f64, HarnessError> {
     let h = simulate(sys, &solver(scheme, paper::TIME_STEP_S, duration_s), &[])?;
-    let scale = h
-        .samples
-        .iter()
-        .map(|s| eig.deflection_m(s.t_s).abs())
-        .fold(0.0, f64::max);
+    let same_times =
+        exact.len() == h.samples.len() && exact.iter().zip(&h.samples).all(|(e, s)| e.0 == s.t_s);
+    if !same_times {
+        *exact = h
+            .samples
+            .iter()
+            .map(|s| (s.t_s, eig.deflection_m(s.t_s)))
+            .collect();
+    }
+    let scale = exact.iter().map(|e| e.1.abs()).fold(0.0, f64::max);
     let e = h
         .samples
         .iter()
-        .map(|s| (s.w_m - eig.deflection_m(s.t_s)).abs())
+        .zip(exact.iter())
+        .map(|(s, e)| (s.w_m - e.1).abs())
         .fold(0.0, f64::max)
         / scale;
     Ok(if e.is_finite() { e } else { f64::INFINITY })
@@ -75,10 +83,11 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             message: "the thick CFRP system has a degenerate mode".into(),
         })
     })?;
-    let e_nsfd = error_against_exact(&sys, &eig, Scheme::Nsfd, 0.5e-3)?;
+    let mut exact = Vec::new();
+    let e_nsfd = error_against_exact(&sys, &eig, &mut exact, Scheme::Nsfd, 0.5e-3)?;
     // The exact integrator's error is rounding (~3e-13 with e^{MΔt} on the balanced matrix);
     // it is recorded as its 1e-11 bound so the golden summary does not track rounding noise.
-    let e_exact = error_against_exact(&sys, &eig, Scheme::Exact, 0.5e-3)?.max(1e-11);
+    let e_exact = error_against_exact(&sys, &eig, &mut exact, Scheme::Exact, 0.5e-3)?.max(1e-11);
     checks.add(Check {
         name: "at the paper's step the exact integrator is more accurate than NSFD".into(),
         source: "thick CFRP, 144 modes, Δt = 0.1 µs, 0.5 ms; max relative error of the centre deflection against the eigen-decomposition solution (exact solution): exact (rounding, recorded as its bound 1e-11) against NSFD".into(),
