@@ -123,5 +123,42 @@ pub fn run_named(
             inputs(store)?;
         }
     }
-    crate::parallel::try_map(registry.len(), threads, &|i| (registry[i].run)(store))
+    // The heaviest cases start first, so that no long case starts last on one core while the
+    // other idles (longest-first scheduling); the outputs come back in report order.
+    let mut order: Vec<usize> = (0..registry.len()).collect();
+    order.sort_by_key(|&i| {
+        HEAVIEST_FIRST
+            .iter()
+            .position(|n| *n == registry[i].name)
+            .unwrap_or(HEAVIEST_FIRST.len())
+    });
+    let outputs =
+        crate::parallel::try_map(order.len(), threads, &|k| (registry[order[k]].run)(store))?;
+    let mut in_report_order: Vec<Option<CaseOutput>> = (0..registry.len()).map(|_| None).collect();
+    for (k, output) in outputs.into_iter().enumerate() {
+        in_report_order[order[k]] = Some(output);
+    }
+    Ok(in_report_order
+        .into_iter()
+        .map(|o| o.expect("every case ran once"))
+        .collect())
+}
+
+/// The cases that take longest (CPU time of `validate --case`, release build, measured
+/// 2026-12-17: daa1_accuracy 1.2 s on two threads, table3 0.7 s, cfrp_exponential 0.6 s; every
+/// other case 0.15 s or less, after the timing case's 0.5 s became 0.15 s), started first by
+/// [`run_named`].
+const HEAVIEST_FIRST: [&str; 3] = ["daa1_accuracy", "table3", "cfrp_exponential"];
+
+#[cfg(test)]
+mod tests {
+    /// Every name in the scheduling list is a case (a renamed case would silently lose its
+    /// place at the front).
+    #[test]
+    fn the_heaviest_cases_are_cases() {
+        let names: Vec<&str> = super::registry().iter().map(|c| c.name).collect();
+        for name in super::HEAVIEST_FIRST {
+            assert!(names.contains(&name), "{name} is not a case: {names:?}");
+        }
+    }
 }

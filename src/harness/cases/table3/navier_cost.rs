@@ -37,26 +37,45 @@ pub fn navier_cost(
         "Ritz vs LS-DYNA",
     ]);
     let mut worst_convergence = 0.0f64;
-    let mut cache: Vec<(String, RitzPlate, RitzPlate)> = Vec::new();
+    // The Ritz plates of each CFRP a/h at both term counts, built side by side (four
+    // independent eigenproblems of a few hundred unknowns each).
+    let mut sizes: Vec<(String, crate::model::plate::Plate)> = Vec::new();
+    for row in rows.iter().filter(|r| r.is_cfrp()) {
+        if !sizes.iter().any(|(k, _)| *k == row.a_over_h) {
+            let plate = plates.of(row, CfrpStacking::default(), Reading::default())?;
+            sizes.push((row.a_over_h.clone(), plate));
+        }
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut built = crate::parallel::map(2 * sizes.len(), threads, &|job| {
+        let plate = &sizes[job / 2].1;
+        RitzPlate::new(
+            &plate.section(),
+            plate.length_x_m,
+            plate.length_y_m,
+            plate.areal_mass_kg_per_m2(),
+            if job % 2 == 0 { TERMS } else { COARSER_TERMS },
+        )
+    })
+    .into_iter();
+    let cache: Vec<(String, RitzPlate, RitzPlate)> = sizes
+        .iter()
+        .map(|(k, _)| {
+            let (fine, coarse) = (built.next(), built.next());
+            (
+                k.clone(),
+                fine.expect("two per size"),
+                coarse.expect("two per size"),
+            )
+        })
+        .collect();
     let (mut closer, mut lowered, mut total) = (0, 0, 0);
     for row in rows.iter().filter(|r| r.is_cfrp()) {
         let plate = plates.of(row, CfrpStacking::default(), Reading::default())?;
-        if !cache.iter().any(|(k, _, _)| *k == row.a_over_h) {
-            let ritz = |terms| {
-                RitzPlate::new(
-                    &plate.section(),
-                    plate.length_x_m,
-                    plate.length_y_m,
-                    plate.areal_mass_kg_per_m2(),
-                    terms,
-                )
-            };
-            cache.push((row.a_over_h.clone(), ritz(TERMS), ritz(COARSER_TERMS)));
-        }
         let (_, fine, coarse) = cache
             .iter()
             .find(|(k, _, _)| *k == row.a_over_h)
-            .expect("just added");
+            .expect("built above");
         let missing = || crate::error::InputError::Malformed {
             file: super::FILE.into(),
             message: format!("no Ritz mode is dominated by {}", row.label()),
