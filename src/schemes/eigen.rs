@@ -116,3 +116,62 @@ impl EigenSolution {
             .sum()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::fluid::Fluid;
+    use crate::model::incident::IncidentWave;
+
+    /// The oracle against a closed form derived by hand, which shares nothing with it: Taylor's
+    /// spring-backed rigid plate (Df = 0, p = Pi − ρc·V) is the damped oscillator
+    /// ms·Ẅ + ρc·Ẇ + ms·ω²·W = 2·P0·e^{st}, W(0) = Ẇ(0) = 0, so with β = ρc/(2ms) and
+    /// A = 2P0/(ms(s² + 2βs + ω²)):
+    ///
+    /// ```text
+    /// underdamped (ω > β), ωd = √(ω² − β²):  W = A e^{st} − A e^{−βt} (cos ωd t + (s + β)/ωd · sin ωd t)
+    /// overdamped  (ω < β), r± = −β ± √(β² − ω²):  W = A e^{st} + B e^{r+ t} + C e^{r− t},
+    ///     B = A (r− − s)/(r+ − r−),  C = −A − B
+    /// ```
+    /// Agreement to 1e-10 of the peak over 2 ms, in both regimes (the oracle's complex
+    /// eigenvalues and its real roots).
+    #[test]
+    fn the_oracle_is_the_damped_oscillator_closed_form() {
+        let fluid = Fluid::SEA_WATER;
+        let (p0, tau, ms) = (1e6, 1e-4, 100.0);
+        let wave = IncidentWave::Exponential {
+            peak_pressure_pa: p0,
+            decay_time_s: tau,
+        };
+        let s = -1.0 / tau;
+        let beta = fluid.impedance_pa_s_per_m() / (2.0 * ms);
+        for omega in [5e4, 2e3] {
+            let system = ModalSystem::taylor_rigid(fluid, wave, ms, ms * omega * omega);
+            let oracle = EigenSolution::new(&system).expect("distinct roots");
+            let a = 2.0 * p0 / (ms * (s * s + 2.0 * beta * s + omega * omega));
+            let closed = |t: f64| {
+                if omega > beta {
+                    let wd = (omega * omega - beta * beta).sqrt();
+                    a * (s * t).exp()
+                        - a * (-beta * t).exp()
+                            * ((wd * t).cos() + (s + beta) / wd * (wd * t).sin())
+                } else {
+                    let root = (beta * beta - omega * omega).sqrt();
+                    let (rp, rm) = (-beta + root, -beta - root);
+                    let b = a * (rm - s) / (rp - rm);
+                    a * (s * t).exp() + b * (rp * t).exp() + (-a - b) * (rm * t).exp()
+                }
+            };
+            let times: Vec<f64> = (0..=400).map(|k| k as f64 * 5e-6).collect();
+            let peak = times.iter().map(|&t| closed(t).abs()).fold(0.0, f64::max);
+            let worst = times
+                .iter()
+                .map(|&t| (oracle.deflection_m(t) - closed(t)).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst < 1e-10 * peak,
+                "ω = {omega} 1/s (β = {beta:.0} 1/s): oracle off the closed form by {worst:e} m, peak {peak:e} m"
+            );
+        }
+    }
+}

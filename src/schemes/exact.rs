@@ -254,9 +254,10 @@ impl Exact {
         }
     }
 
-    /// Floating-point operations of one mode's step, counted on the update the step runs.
-    pub fn operations_per_mode_step() -> u64 {
-        super::real::count_operations(|counter| {
+    /// Operations and right-hand-side evaluations of one mode's step, counted on the very
+    /// update the step loop runs ([`super::real`]).
+    pub fn counted_mode_step() -> super::real::Counts {
+        super::real::count(|counter| {
             let t = |x: f64| Tally::new(x, counter);
             let phi: [Tally; 12] = std::array::from_fn(|i| t(0.1 * i as f64));
             let mut y = [t(1e-4), t(1.0), t(1e6)];

@@ -188,27 +188,24 @@ impl Stepper {
         }
     }
 
-    /// Right-hand-side evaluations made so far by this stepper (all modes): NSFD and the exact
-    /// integrator use precomputed closed-form coefficients and make none.
-    pub fn rhs_evaluations(&self) -> u64 {
-        match self {
-            Stepper::Rk4(s) => s.rhs_evaluations(),
-            Stepper::Nsfd(_)
-            | Stepper::Exact(_)
-            | Stepper::ExactCoupled(_)
-            | Stepper::ExactRotary(_)
-            | Stepper::ExactRotaryCoupled(_) => 0,
-        }
-    }
-
     /// Floating-point operations per mode and step of `scheme`, counted on its per-mode update
     /// ([`real`]); the per-step incident-pressure evaluation (one exponential for NSFD and exact,
     /// three for RK4) is shared by all modes and not included.
     pub fn operations_per_mode_step(scheme: Scheme) -> u64 {
+        Self::counted_mode_step(scheme).operations
+    }
+
+    /// Evaluations of the DAA1 right-hand side per mode and step of `scheme`, counted where
+    /// they happen: on the calls its per-mode update makes to [`rk4::rate`] ([`real`]).
+    pub fn rhs_evaluations_per_mode_step(scheme: Scheme) -> u64 {
+        Self::counted_mode_step(scheme).rhs_evaluations
+    }
+
+    fn counted_mode_step(scheme: Scheme) -> real::Counts {
         match scheme {
-            Scheme::Nsfd => nsfd::Nsfd::operations_per_mode_step(),
-            Scheme::Rk4 => rk4::Rk4::operations_per_mode_step(),
-            Scheme::Exact => exact::Exact::operations_per_mode_step(),
+            Scheme::Nsfd => nsfd::Nsfd::counted_mode_step(),
+            Scheme::Rk4 => rk4::Rk4::counted_mode_step(),
+            Scheme::Exact => exact::Exact::counted_mode_step(),
         }
     }
 }

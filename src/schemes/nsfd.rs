@@ -161,10 +161,10 @@ impl Nsfd {
         }
     }
 
-    /// Floating-point operations of one mode's step, counted on the very update the step loop
-    /// runs ([`super::real`]).
-    pub fn operations_per_mode_step() -> u64 {
-        super::real::count_operations(|counter| {
+    /// Operations and right-hand-side evaluations of one mode's step, counted on the very
+    /// update the step loop runs ([`super::real`]).
+    pub fn counted_mode_step() -> super::real::Counts {
+        super::real::count(|counter| {
             let t = |x: f64| Tally::new(x, counter);
             let c = ModeCoefficients {
                 cos: t(0.9),

@@ -15,6 +15,10 @@ pub trait Real:
     + Div<Output = Self>
     + Neg<Output = Self>
 {
+    /// Called by the DAA1 right-hand side ([`super::rk4::rate`]) each time it is evaluated: a
+    /// no-op on `f64`; [`Tally`] counts it ([`count`]).
+    #[inline(always)]
+    fn right_hand_side_evaluated() {}
 }
 
 impl Real for f64 {}
@@ -69,12 +73,34 @@ impl Neg for Tally<'_> {
         self.result(-self.value)
     }
 }
-impl Real for Tally<'_> {}
+impl Real for Tally<'_> {
+    fn right_hand_side_evaluated() {
+        RIGHT_HAND_SIDES.with(|n| n.set(n.get() + 1));
+    }
+}
 
-/// Floating-point operations of `update` (a closure that builds its inputs as [`Tally`] values
-/// on the given counter and runs one per-mode update).
-pub fn count_operations(update: impl FnOnce(&Cell<u64>)) -> u64 {
+thread_local! {
+    /// Right-hand-side evaluations seen by [`count`] on this thread.
+    static RIGHT_HAND_SIDES: Cell<u64> = const { Cell::new(0) };
+}
+
+/// What one per-mode update did, counted on the very code the step loops run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Counts {
+    /// Floating-point operations.
+    pub operations: u64,
+    /// Evaluations of the DAA1 right-hand side (Ẇ, V̇, ṗ).
+    pub rhs_evaluations: u64,
+}
+
+/// The [`Counts`] of `update` (a closure that builds its inputs as [`Tally`] values on the given
+/// counter and runs one per-mode update).
+pub fn count(update: impl FnOnce(&Cell<u64>)) -> Counts {
     let counter = Cell::new(0);
+    RIGHT_HAND_SIDES.with(|n| n.set(0));
     update(&counter);
-    counter.get()
+    Counts {
+        operations: counter.get(),
+        rhs_evaluations: RIGHT_HAND_SIDES.with(|n| n.get()),
+    }
 }

@@ -1,7 +1,7 @@
 //! Classical fourth-order Runge–Kutta on the first-order system of [`crate::model::daa1`] (W, V, p per
 //! mode), with the forcing Pi, Ṗi evaluated at the stage times t, t + Δt/2, t + Δt. Four
 //! right-hand-side evaluations per mode and step — the "additional function evaluations" the
-//! paper says NSFD avoids; they are counted on the stepper ([`Rk4::rhs_evaluations`]).
+//! paper says NSFD avoids; they are counted on the update itself ([`Rk4::counted_mode_step`]).
 //! Explicit: stable only below the step [`super::stability`] computes for each system.
 
 use super::real::{Real, Tally};
@@ -11,8 +11,6 @@ use crate::model::daa1::ModalSystem;
 #[derive(Debug, Clone)]
 pub struct Rk4 {
     dt_s: f64,
-    /// Right-hand-side evaluations made so far (all modes).
-    rhs_evaluations: u64,
 }
 
 /// One mode's coefficients, as the right-hand side uses them.
@@ -43,12 +41,16 @@ pub struct StepConstants<T> {
     pub impedance: T,
 }
 
-/// Right-hand-side evaluations per mode and step.
-pub const RHS_EVALUATIONS_PER_MODE_STEP: u64 = 4;
-
-/// (Ẇ, V̇, ṗ) of one mode at y = (W, V, p): the right-hand side of the DAA1 system.
+/// (Ẇ, V̇, ṗ) of one mode at y = (W, V, p): the right-hand side of the DAA1 system. Each
+/// evaluation is counted on [`super::real::Tally`] ([`Rk4::counted_mode_step`]).
 #[inline(always)]
-fn rate<T: Real>(m: &ModeCoefficients<T>, y: [T; 3], f: &Stage<T>, k: &StepConstants<T>) -> [T; 3] {
+pub(crate) fn rate<T: Real>(
+    m: &ModeCoefficients<T>,
+    y: [T; 3],
+    f: &Stage<T>,
+    k: &StepConstants<T>,
+) -> [T; 3] {
+    T::right_hand_side_evaluated();
     let a = -m.omega_sq * y[0] + (m.load * f.pi + y[2]) / k.areal_mass;
     [
         y[1],
@@ -77,15 +79,7 @@ pub fn update<T: Real>(
 
 impl Rk4 {
     pub fn new(_system: &ModalSystem, dt_s: f64) -> Rk4 {
-        Rk4 {
-            dt_s,
-            rhs_evaluations: 0,
-        }
-    }
-
-    /// Right-hand-side evaluations this stepper has made.
-    pub fn rhs_evaluations(&self) -> u64 {
-        self.rhs_evaluations
+        Rk4 { dt_s }
     }
 
     pub fn step(&mut self, system: &ModalSystem, st: &mut ModalStates, t_n_s: f64) {
@@ -118,12 +112,12 @@ impl Rk4 {
             update(&c, &mut y, &stages, &k);
             (st.w_m[i], st.v_m_per_s[i], st.p_pa[i]) = (y[0], y[1], y[2]);
         }
-        self.rhs_evaluations += RHS_EVALUATIONS_PER_MODE_STEP * system.modes.len() as u64;
     }
 
-    /// Floating-point operations of one mode's step, counted on the update the step runs.
-    pub fn operations_per_mode_step() -> u64 {
-        super::real::count_operations(|counter| {
+    /// Operations and right-hand-side evaluations of one mode's step, counted on the update
+    /// the step runs.
+    pub fn counted_mode_step() -> super::real::Counts {
+        super::real::count(|counter| {
             let t = |x: f64| Tally::new(x, counter);
             let c = ModeCoefficients {
                 omega_sq: t(1e8),
@@ -146,5 +140,45 @@ impl Rk4 {
             let mut y = [t(1e-4), t(1.0), t(1e6)];
             update(&c, &mut y, &[f, f, f], &k);
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schemes::{Scheme, Stepper};
+
+    /// The counts are measurements of the code: the counter sees each call of the right-hand
+    /// side (two calls count 2), RK4's update makes four, NSFD's and the exact one's none.
+    #[test]
+    fn right_hand_side_evaluations_are_counted_where_they_happen() {
+        let twice = super::super::real::count(|counter| {
+            let t = |x: f64| super::super::real::Tally::new(x, counter);
+            let c = ModeCoefficients {
+                omega_sq: t(1e8),
+                load: t(0.5),
+                rate: t(0.5),
+                decay_rate: t(1e4),
+            };
+            let f = Stage {
+                pi: t(1e6),
+                dpi: t(-1e9),
+            };
+            let k = StepConstants {
+                h: t(1e-7),
+                half_h: t(5e-8),
+                sixth_h: t(1e-7 / 6.0),
+                two: t(2.0),
+                areal_mass: t(10.0),
+                impedance: t(1.5e6),
+            };
+            let y = [t(1e-4), t(1.0), t(1e6)];
+            rate(&c, y, &f, &k);
+            rate(&c, y, &f, &k);
+        });
+        assert_eq!(twice.rhs_evaluations, 2);
+        assert_eq!(Stepper::rhs_evaluations_per_mode_step(Scheme::Rk4), 4);
+        assert_eq!(Stepper::rhs_evaluations_per_mode_step(Scheme::Nsfd), 0);
+        assert_eq!(Stepper::rhs_evaluations_per_mode_step(Scheme::Exact), 0);
     }
 }

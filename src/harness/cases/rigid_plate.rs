@@ -261,10 +261,17 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             &history_curve(&taylor, |s| s.a_m_per_s2),
         ),
     ];
+    // The step the NSFD run took, read off its every-step samples (not the constant it was
+    // asked for).
+    let step_taken = nsfd
+        .samples
+        .windows(2)
+        .map(|p| p[1].t_s - p[0].t_s)
+        .fold(0.0, f64::max);
     checks.add(Check {
         name: "time step within the paper's rule pi/(200 omega)".into(),
-        source: "Sec. 2.1: \"the step size required ... is estimated as Δt ≤ π/(200ω)\"".into(),
-        computed: TIME_STEP_S,
+        source: "Sec. 2.1: \"the step size required ... is estimated as Δt ≤ π/(200ω)\"; computed: the largest spacing of the NSFD run's every-step samples".into(),
+        computed: step_taken,
         reference: sys.paper_step_rule_s(),
         unit: "s".into(),
         relation: Relation::AtMost,

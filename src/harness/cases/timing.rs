@@ -14,7 +14,7 @@ use crate::numfmt::sig;
 use crate::paper::{self, Paper};
 use crate::reference::ReferenceStore;
 use crate::schemes::eigen::EigenSolution;
-use crate::schemes::{ModalStates, Scheme, Stepper, stability};
+use crate::schemes::{Scheme, Stepper, stability};
 use crate::simulate::{simulate, solver};
 
 pub const NAME: &str = "timing";
@@ -55,12 +55,8 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let paper = Paper::load(store)?;
     let sys = paper.table5_system(paper.table5_workload("thick_cfrp")?);
     let mut checks = CheckList::new(NAME);
-    // Evaluations per mode over one step, counted by the stepper itself.
-    let evaluations = |scheme: Scheme| {
-        let mut stepper = Stepper::new(scheme, &sys, paper::TIME_STEP_S);
-        stepper.step(&sys, &mut ModalStates::initial(&sys), 0.0);
-        stepper.rhs_evaluations() as f64 / sys.modes.len() as f64
-    };
+    // Right-hand-side evaluations per mode and step, counted on each scheme's per-mode update.
+    let evaluations = |scheme: Scheme| Stepper::rhs_evaluations_per_mode_step(scheme) as f64;
     let no_extra = Claim::new(
         "Sec. 2.1",
         "Unlike the well-known Runge-Kutta scheme, the present scheme does not require additional function evaluations",
@@ -68,7 +64,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     checks.add(Check {
         name: "NSFD needs no right-hand-side evaluation per step; RK4 needs 4".into(),
         source: no_extra
-            .cited_with("evaluations per mode and step counted over one step, NSFD minus RK4"),
+            .cited_with("evaluations per mode and step, counted on each scheme's per-mode update, NSFD minus RK4"),
         computed: evaluations(Scheme::Nsfd) - evaluations(Scheme::Rk4),
         reference: -4.0,
         unit: "1".into(),
