@@ -8,6 +8,7 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
+use undex_daa::export::CsvRows;
 use undex_daa::files::output_file::{OutputFile, Ownership};
 use undex_daa::files::owned_folder;
 use undex_daa::harness::{self, CaseOutput};
@@ -436,17 +437,18 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
                 {
                     return Err(not_finite(format!("the wet frequency {}", w.frequency_hz)));
                 }
-                out.print("mode,f_water_hz,dominant_m,dominant_n,participation\n")?;
-                for (k, w) in wet.iter().enumerate() {
-                    out.print(&format!(
-                        "{},{},{},{},{}\n",
-                        k + 1,
-                        sig(w.frequency_hz, 10),
-                        w.dominant.m,
-                        w.dominant.n,
-                        sig(w.participation, 6)
-                    ))?;
-                }
+                out.print(&undex_daa::export::to_string(
+                    "mode,f_water_hz,dominant_m,dominant_n,participation",
+                    wet.iter().enumerate().map(|(k, w)| {
+                        vec![
+                            (k + 1).to_string(),
+                            sig(w.frequency_hz, 10),
+                            w.dominant.m.to_string(),
+                            w.dominant.n.to_string(),
+                            sig(w.participation, 6),
+                        ]
+                    }),
+                ))?;
             } else {
                 let rows = mode_frequencies(plate, &s.fluid, modes);
                 if let Some(r) = rows.iter().find(|r| {
@@ -469,20 +471,19 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
                         r.f_water_rayleigh_hz
                     )));
                 }
-                out.print(
-                    "m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz,f_water_rayleigh_hz\n",
-                )?;
-                for row in rows {
-                    out.print(&format!(
-                        "{},{},{},{},{},{}\n",
-                        row.mode.m,
-                        row.mode.n,
-                        sig(row.f_air_hz, 10),
-                        sig(row.f_water_greenspon_hz, 10),
-                        sig(row.f_water_improved_hz, 10),
-                        sig(row.f_water_rayleigh_hz, 10)
-                    ))?;
-                }
+                out.print(&undex_daa::export::to_string(
+                    "m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz,f_water_rayleigh_hz",
+                    rows.iter().map(|row| {
+                        vec![
+                            row.mode.m.to_string(),
+                            row.mode.n.to_string(),
+                            sig(row.f_air_hz, 10),
+                            sig(row.f_water_greenspon_hz, 10),
+                            sig(row.f_water_improved_hz, 10),
+                            sig(row.f_water_rayleigh_hz, 10),
+                        ]
+                    }),
+                ))?;
             }
             0
         }
@@ -543,31 +544,28 @@ fn simulate_command(
     let summary = match file {
         Some(path) => {
             let mut f = OutputFile::create(&path, Ownership::FirstLine(simulate::CSV_HEADER))?;
-            let mut w = std::io::BufWriter::with_capacity(WRITE_BUFFER_BYTES, &mut f);
-            let mut line = String::with_capacity(128);
+            let w = std::io::BufWriter::with_capacity(WRITE_BUFFER_BYTES, &mut f);
+            let mut csv = CsvRows::after_header(w, simulate::CSV_HEADER);
             let summary = simulate::run(&system, &solver, &[], control, |row, _| {
-                line.clear();
-                simulate::push_csv_row(&mut line, row);
-                w.write_all(line.as_bytes())
+                csv.numbers(&simulate::csv_numbers(row))
             })
             .map_err(named)?;
-            w.flush()
+            csv.into_inner()
+                .and_then(|mut w| w.flush())
                 .with_context(|| format!("{}: cannot write", path.display()))?;
-            drop(w);
             let target = f.commit()?;
             say!("written to {}", target.display());
             summary
         }
         None => {
-            out.print(&format!("{}\n", simulate::CSV_HEADER))?;
-            let w = out.writer()?;
-            let mut line = String::with_capacity(128);
-            simulate::run(&system, &solver, &[], control, |row, _| {
-                line.clear();
-                simulate::push_csv_row(&mut line, row);
-                w.write_all(line.as_bytes())
+            let mut csv = CsvRows::with_header(out.writer()?, simulate::CSV_HEADER)
+                .context("writing to standard output")?;
+            let summary = simulate::run(&system, &solver, &[], control, |row, _| {
+                csv.numbers(&simulate::csv_numbers(row))
             })
-            .map_err(named)?
+            .map_err(named)?;
+            csv.flush().context("writing to standard output")?;
+            summary
         }
     };
     bar.finish_and_clear();
@@ -618,10 +616,16 @@ fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> an
         p_total_pa: x.p_total_pa,
         p_scattered_pa: x.p_total_pa - 2.0 * wave.pressure_pa(x.t_s),
     });
-    let mut text = String::with_capacity(64 * (history.len() / every + 2));
+    let mut csv = CsvRows::after_header(
+        Vec::with_capacity(64 * (history.len() / every + 2)),
+        simulate::CSV_HEADER,
+    );
     for r in rows {
-        simulate::push_csv_row(&mut text, &r);
+        csv.numbers(&simulate::csv_numbers(&r))
+            .expect("writing to memory");
     }
+    let text =
+        String::from_utf8(csv.into_inner().expect("writing to memory")).expect("ASCII numbers");
     match file {
         Some(path) => {
             // The output file writes the header line itself.

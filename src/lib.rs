@@ -47,6 +47,7 @@
 
 pub mod bench;
 pub mod error;
+pub mod export;
 pub mod files;
 pub mod harness;
 pub mod model;

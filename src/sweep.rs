@@ -376,30 +376,33 @@ pub const CSV_HEADER: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_t
 /// `sweep.csv`: the header and one row per point (ten significant digits).
 pub fn to_csv(points: &[SweepPoint]) -> String {
     use crate::numfmt::sig10;
-    let mut out = String::with_capacity(160 * (points.len() + 1));
-    out.push_str(CSV_HEADER);
-    out.push('\n');
-    for p in points {
-        for x in [
-            p.charge_mass_kg,
-            p.standoff_m,
-            p.peak_pressure_pa,
-            p.decay_time_s,
-            p.shock_factor,
-            p.psi,
-            p.w_max_m,
-            p.t_max_s,
-            p.w_max_over_h,
-            p.tau_over_t0,
-        ] {
-            out.push_str(&sig10(x));
-            out.push(',');
-        }
-        out.push_str(if p.valid() { "true," } else { "false," });
-        out.push_str(p.invalid_reason.map_or("", InvalidReason::label));
-        out.push('\n');
-    }
-    out
+    crate::export::to_string(
+        CSV_HEADER,
+        points.iter().map(|p| {
+            let mut cells: Vec<String> = [
+                p.charge_mass_kg,
+                p.standoff_m,
+                p.peak_pressure_pa,
+                p.decay_time_s,
+                p.shock_factor,
+                p.psi,
+                p.w_max_m,
+                p.t_max_s,
+                p.w_max_over_h,
+                p.tau_over_t0,
+            ]
+            .into_iter()
+            .map(sig10)
+            .collect();
+            cells.push(p.valid().to_string());
+            cells.push(
+                p.invalid_reason
+                    .map_or("", InvalidReason::label)
+                    .to_string(),
+            );
+            cells
+        }),
+    )
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
-//! `checks.csv`: one row per check, the comparator's record, units in the headers; written with
-//! the `csv` crate (fields quoted where they hold a comma, a quote or a line break).
+//! `checks.csv`: one row per check, the comparator's record, units in the headers; written by
+//! the one CSV exporter ([`crate::export`]: fields quoted where they hold a comma, a quote or a
+//! line break).
 
 use crate::harness::CaseOutput;
 use crate::harness::compare::{Expected, Relation};
@@ -24,9 +25,8 @@ pub const HEADER: [&str; 15] = [
 ];
 
 pub fn render(outputs: &[CaseOutput]) -> String {
-    let mut w = csv::WriterBuilder::new().from_writer(Vec::new());
-    // Writing to memory cannot fail.
-    w.write_record(HEADER).expect("in-memory CSV");
+    let mut w = crate::export::CsvRows::with_header(Vec::new(), &HEADER.join(","))
+        .expect("writing to memory");
     for o in outputs {
         for r in &o.checks {
             let c = &r.check;
@@ -39,7 +39,7 @@ pub fn render(outputs: &[CaseOutput]) -> String {
                 Expected::Pass => "pass".to_string(),
                 Expected::KnownDiscrepancy { cause } => format!("known discrepancy: {cause}"),
             };
-            w.write_record([
+            w.row(&[
                 c.case.as_str(),
                 &c.name,
                 &c.source,
@@ -56,7 +56,7 @@ pub fn render(outputs: &[CaseOutput]) -> String {
                 &expected,
                 r.status.label(),
             ])
-            .expect("in-memory CSV");
+            .expect("writing to memory");
         }
     }
     String::from_utf8(w.into_inner().expect("in-memory CSV")).expect("UTF-8 fields")

@@ -9,25 +9,25 @@ use crate::schemes::Scheme;
 pub const CSV_HEADER: &str = "workload,scheme,stepping,threads,time_step_s,steps,modes,wall_s,ns_per_mode_step,max_rel_err,wall_fastest_s,ns_per_mode_step_fastest";
 
 pub fn to_csv(rows: &[TimingRow]) -> String {
-    let mut out = format!("{CSV_HEADER}\n");
-    for r in rows {
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
-            r.workload,
-            r.scheme.name(),
-            r.stepping,
-            r.threads,
-            sig(r.time_step_s, 4),
-            r.steps,
-            r.modes,
-            sig(r.wall_s, 4),
-            sig(r.ns_per_mode_step, 4),
-            sig(r.max_rel_err, 3),
-            sig(r.wall_fastest_s, 4),
-            sig(r.ns_per_mode_step_fastest(), 4)
-        ));
-    }
-    out
+    crate::export::to_string(
+        CSV_HEADER,
+        rows.iter().map(|r| {
+            vec![
+                r.workload.to_string(),
+                r.scheme.name().to_string(),
+                r.stepping.to_string(),
+                r.threads.to_string(),
+                sig(r.time_step_s, 4),
+                r.steps.to_string(),
+                r.modes.to_string(),
+                sig(r.wall_s, 4),
+                sig(r.ns_per_mode_step, 4),
+                sig(r.max_rel_err, 3),
+                sig(r.wall_fastest_s, 4),
+                sig(r.ns_per_mode_step_fastest(), 4),
+            ]
+        }),
+    )
 }
 
 /// An error column: the value, or "unstable (ρ = …)" where the scheme is unstable at this step.

@@ -692,35 +692,21 @@ pub fn solver(scheme: Scheme, time_step_s: f64, duration_s: f64) -> Solver {
 /// CSV header of `simulate`.
 pub const CSV_HEADER: &str = "t_s,w_m,v_m_per_s,a_m_per_s2,p_total_pa";
 
-/// One CSV row of `simulate` (10 significant digits, deterministic: [`crate::numfmt::sig10`],
-/// the text of `sig(x, 10)`), with its line end.
-pub fn csv_row(s: &Sample) -> String {
-    let mut row = String::with_capacity(96);
-    push_csv_row(&mut row, s);
-    row
-}
-
-/// [`csv_row`] appended to `out` (no allocation once `out` has grown).
-pub fn push_csv_row(out: &mut String, s: &Sample) {
-    for (i, x) in [s.t_s, s.w_m, s.v_m_per_s, s.a_m_per_s2, s.p_total_pa]
-        .into_iter()
-        .enumerate()
-    {
-        if i > 0 {
-            out.push(',');
-        }
-        crate::numfmt::push_sig10(out, x);
-    }
-    out.push('\n');
+/// The numbers of one CSV row of `simulate`, in the order of [`CSV_HEADER`] (written at ten
+/// significant digits by [`crate::export::CsvRows::numbers`]).
+pub fn csv_numbers(s: &Sample) -> [f64; 5] {
+    [s.t_s, s.w_m, s.v_m_per_s, s.a_m_per_s2, s.p_total_pa]
 }
 
 /// The history as CSV, header first.
 pub fn to_csv(history: &History) -> String {
-    let mut out = String::with_capacity(64 * (history.samples.len() + 1));
-    out.push_str(CSV_HEADER);
-    out.push('\n');
+    let mut csv = crate::export::CsvRows::with_header(
+        Vec::with_capacity(64 * (history.samples.len() + 1)),
+        CSV_HEADER,
+    )
+    .expect("writing to memory");
     for s in &history.samples {
-        push_csv_row(&mut out, s);
+        csv.numbers(&csv_numbers(s)).expect("writing to memory");
     }
-    out
+    String::from_utf8(csv.into_inner().expect("writing to memory")).expect("ASCII numbers")
 }

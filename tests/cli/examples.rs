@@ -46,6 +46,25 @@ fn compare(file: &str, system: ModalSystem, solver: Solver) {
     assert_eq!(csv, run_cli(file), "{file}: output is not deterministic");
     let rows = parse(&csv);
     let h = simulate(&system, &solver, &[]).unwrap();
+    // The exporter's bytes (streamed by the binary, whole in the library) are the plain format:
+    // ten significant digits joined by commas, `\n` line ends, nothing quoted.
+    let plain: String = std::iter::once(undex_daa::simulate::CSV_HEADER.to_string() + "\n")
+        .chain(h.samples.iter().map(|s| {
+            let cells: Vec<String> = [s.t_s, s.w_m, s.v_m_per_s, s.a_m_per_s2, s.p_total_pa]
+                .into_iter()
+                .map(undex_daa::numfmt::sig10)
+                .collect();
+            cells.join(",") + "\n"
+        }))
+        .collect();
+    assert!(
+        csv == plain,
+        "{file}: the binary's CSV is not the plain format"
+    );
+    assert!(
+        undex_daa::simulate::to_csv(&h) == plain,
+        "{file}: the library's CSV is not the plain format"
+    );
     assert_eq!(rows.len(), h.samples.len(), "{file}");
     assert_eq!(rows[0][0], 0.0);
     let scale = h.samples.iter().map(|s| s.w_m.abs()).fold(0.0, f64::max);

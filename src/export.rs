@@ -1,0 +1,140 @@
+//! The one CSV exporter: every CSV the tool writes (`simulate`, `modes`, `sweep.csv`,
+//! `bench --csv`, `checks.csv`) goes through [`CsvRows`], a `csv::Writer` with one dialect:
+//! comma separated, `\n` line ends, a field quoted only where it holds a comma, a quote or a line
+//! break. The headers are the callers' constants, with the unit in every column name; numbers
+//! are written with ten significant digits ([`crate::numfmt::push_sig10`]) unless a caller
+//! formats them itself.
+
+use std::io;
+
+/// Rows of one CSV, written through `csv::Writer` into `W`.
+pub struct CsvRows<W: io::Write> {
+    writer: csv::Writer<W>,
+    columns: usize,
+    /// The text of the number being written (no allocation once it has grown).
+    scratch: String,
+}
+
+impl<W: io::Write> CsvRows<W> {
+    /// A CSV whose header line (`header`, comma separated) is written first.
+    pub fn with_header(out: W, header: &str) -> io::Result<CsvRows<W>> {
+        let mut rows = CsvRows::after_header(out, header);
+        rows.writer
+            .write_record(header.split(','))
+            .map_err(into_io)?;
+        Ok(rows)
+    }
+
+    /// The rows of a CSV whose header line `header` is already written (an output file that
+    /// owns its first line, see [`crate::files::output_file`]).
+    pub fn after_header(out: W, header: &str) -> CsvRows<W> {
+        CsvRows {
+            writer: csv::WriterBuilder::new()
+                .terminator(csv::Terminator::Any(b'\n'))
+                .from_writer(out),
+            columns: header.split(',').count(),
+            scratch: String::with_capacity(32),
+        }
+    }
+
+    /// One row of text cells.
+    pub fn row<T: AsRef<[u8]>>(&mut self, cells: &[T]) -> io::Result<()> {
+        debug_assert_eq!(cells.len(), self.columns, "cells of a row");
+        self.writer.write_record(cells).map_err(into_io)
+    }
+
+    /// One row of numbers, ten significant digits each.
+    pub fn numbers(&mut self, values: &[f64]) -> io::Result<()> {
+        debug_assert_eq!(values.len(), self.columns, "cells of a row");
+        for &x in values {
+            self.scratch.clear();
+            crate::numfmt::push_sig10(&mut self.scratch, x);
+            self.writer
+                .write_field(self.scratch.as_bytes())
+                .map_err(into_io)?;
+        }
+        self.writer.write_record(None::<&[u8]>).map_err(into_io)
+    }
+
+    /// Write out what is buffered (the writer buffers; dropping it would lose a write error).
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.writer.flush()
+    }
+
+    /// The destination, flushed.
+    pub fn into_inner(self) -> io::Result<W> {
+        self.writer.into_inner().map_err(|e| e.into_error())
+    }
+}
+
+/// A whole CSV in memory: the header, then `rows`.
+pub fn to_string<R: AsRef<[u8]>>(header: &str, rows: impl IntoIterator<Item = Vec<R>>) -> String {
+    let mut csv = CsvRows::with_header(Vec::new(), header).expect("writing to memory");
+    for row in rows {
+        csv.row(&row).expect("writing to memory");
+    }
+    String::from_utf8(csv.into_inner().expect("writing to memory")).expect("UTF-8 cells")
+}
+
+/// A `csv` error as the I/O error it wraps (a full disk, a closed pipe keep their kind).
+fn into_io(e: csv::Error) -> io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => e,
+        other => io::Error::other(format!("{other:?}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Plain cells as they are, separated by commas; a cell with a comma, a quote or a line
+    /// break quoted (quotes doubled); `\n` line ends; numbers at ten significant digits.
+    #[test]
+    fn the_dialect() {
+        let text = to_string(
+            "a_m,b,c",
+            [
+                vec!["1", "plain", ""],
+                vec!["2", "with, comma", "say \"x\""],
+            ],
+        );
+        assert_eq!(
+            text,
+            "a_m,b,c\n1,plain,\n2,\"with, comma\",\"say \"\"x\"\"\"\n"
+        );
+        let mut csv = CsvRows::with_header(Vec::new(), "t_s,w_m").unwrap();
+        csv.numbers(&[0.0, 1.0 / 3.0]).unwrap();
+        csv.numbers(&[1e-7, -2.5e6]).unwrap();
+        let text = String::from_utf8(csv.into_inner().unwrap()).unwrap();
+        let expected = format!(
+            "t_s,w_m\n{},{}\n{},{}\n",
+            crate::numfmt::sig10(0.0),
+            crate::numfmt::sig10(1.0 / 3.0),
+            crate::numfmt::sig10(1e-7),
+            crate::numfmt::sig10(-2.5e6)
+        );
+        assert_eq!(text, expected);
+    }
+
+    /// A write error reaches the caller as the I/O error it is (here: a full device).
+    #[test]
+    fn a_write_error_keeps_its_kind() {
+        struct Full;
+        impl io::Write for Full {
+            fn write(&mut self, _: &[u8]) -> io::Result<usize> {
+                Err(io::Error::from(io::ErrorKind::StorageFull))
+            }
+            fn flush(&mut self) -> io::Result<()> {
+                Err(io::Error::from(io::ErrorKind::StorageFull))
+            }
+        }
+        let mut csv = CsvRows::after_header(Full, "x");
+        let mut result = Ok(());
+        for _ in 0..10_000 {
+            result = result.and_then(|()| csv.numbers(&[1.0]));
+        }
+        let e = result.and_then(|()| csv.flush()).unwrap_err();
+        assert_eq!(e.kind(), io::ErrorKind::StorageFull);
+    }
+}
