@@ -2,10 +2,9 @@
 //! structure and load the paper analyses, built from the transcribed tables in
 //! `reference/paper/` (Table 1 steel, Table 2 lamina, Table 5 workloads) and from the inputs its
 //! prose states, each cited by section. The cases, the integration tests under `tests/` and the
-//! benchmark build their problems here (the model's own unit tests in `src/model/` still type
-//! the Table 1 steel section beside the formula they test: sharing this fixture with them is
-//! open work of the architecture round); what the paper printed as *results* is read by the
-//! cases from `reference/`.
+//! benchmark build their problems here, and so do the model's own unit tests, through
+//! `src/model/fixtures.rs`; what the paper printed as *results* is read by the cases from
+//! `reference/`.
 
 use crate::error::InputError;
 use crate::model::added_mass::AddedMassModel;

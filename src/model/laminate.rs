@@ -163,7 +163,13 @@ mod tests {
 
     #[test]
     fn isotropic_plate_recovers_flexural_rigidity() {
-        let (e, nu, h) = (200e9, 0.3, 5.76e-3);
+        // Table 1's steel.
+        let steel = &crate::model::fixtures::paper().steel;
+        let (e, nu, h) = (
+            steel.youngs_modulus_pa,
+            steel.poisson_ratio,
+            steel.thickness_m,
+        );
         let s = Laminate::isotropic(e, nu, h).section_stiffness(5.0 / 6.0);
         let d = e * h.powi(3) / (12.0 * (1.0 - nu * nu));
         crate::assert_rel!(s.d11_n_m, d, 1e-12);

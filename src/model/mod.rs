@@ -5,6 +5,8 @@
 pub mod added_mass;
 pub mod basis;
 pub mod daa1;
+#[cfg(test)]
+pub mod fixtures;
 pub mod fluid;
 pub mod incident;
 pub mod laminate;

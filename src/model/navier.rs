@@ -158,7 +158,14 @@ mod tests {
     #[test]
     fn thin_isotropic_plate_tends_to_classical_frequency() {
         // Classical plate: ω = π²(m²/a² + n²/b²)·√(D/ms). FSDT tends to it as h/a → 0.
-        let (e, nu, h, rho, a, b) = (200e9, 0.3, 1e-4, 7800.0, 1.0, 0.7);
+        // Table 1's steel, 0.1 mm thick.
+        let steel = &crate::model::fixtures::paper().steel;
+        let (e, nu, rho) = (
+            steel.youngs_modulus_pa,
+            steel.poisson_ratio,
+            steel.density_kg_per_m3,
+        );
+        let (h, a, b) = (1e-4, 1.0, 0.7);
         let s = Laminate::isotropic(e, nu, h).section_stiffness(5.0 / 6.0);
         let ms = rho * h;
         let d = e * h.powi(3) / (12.0 * (1.0 - nu * nu));
@@ -178,7 +185,7 @@ mod tests {
             .unwrap()
             .cfrp_plate(0.1, CfrpStacking::default())
             .section();
-        let steel = Laminate::isotropic(200e9, 0.3, 5.76e-3).section_stiffness(5.0 / 6.0);
+        let steel = crate::model::fixtures::steel_section();
         for s in [cfrp, steel] {
             for (m, n) in [(1, 1), (1, 3), (3, 1), (3, 3), (7, 5)] {
                 for coupling in [TwistCoupling::Reddy, TwistCoupling::AsPrinted] {
@@ -196,7 +203,8 @@ mod tests {
     #[test]
     fn stable_form_keeps_square_plate_symmetry_for_very_thin_plates() {
         // a/h = 763: the literal (A1) breaks this symmetry by 4e-12; the stable form by < 1e-13.
-        let s = Laminate::isotropic(200e9, 0.3, 0.0011995968713102757).section_stiffness(5.0 / 6.0);
+        let s = crate::model::fixtures::steel_laminate(0.0011995968713102757)
+            .section_stiffness(5.0 / 6.0);
         let a = 0.9153989090257484;
         let k13 = modal_stiffness_n_per_m3(&s, a, a, 1, 3, TwistCoupling::Reddy);
         let k31 = modal_stiffness_n_per_m3(&s, a, a, 3, 1, TwistCoupling::Reddy);
@@ -205,7 +213,7 @@ mod tests {
 
     #[test]
     fn static_condensation_equals_schur_complement_by_elimination() {
-        let s = Laminate::isotropic(200e9, 0.3, 5.76e-3).section_stiffness(5.0 / 6.0);
+        let s = crate::model::fixtures::steel_section();
         let k = navier_matrix(&s, 0.1, 0.13, 3, 1, TwistCoupling::Reddy);
         let (px, py) = rotations_per_deflection(&k);
         let by_elimination = k[0][0] + k[0][1] * px + k[0][2] * py;
@@ -219,8 +227,9 @@ mod tests {
     fn rotary_inertia_root_is_the_lowest_eigenvalue_of_the_3x3_problem() {
         use nalgebra::{Matrix3, Vector3};
         for (h, m, n) in [(0.02, 1, 1), (0.02, 3, 5), (0.05, 1, 3), (0.002, 1, 1)] {
-            let (rho, a, b) = (7800.0, 0.1, 0.13);
-            let s = Laminate::isotropic(200e9, 0.3, h).section_stiffness(5.0 / 6.0);
+            let rho = crate::model::fixtures::paper().steel.density_kg_per_m3;
+            let (a, b) = (0.1, 0.13);
+            let s = crate::model::fixtures::steel_laminate(h).section_stiffness(5.0 / 6.0);
             let (m0, i2) = (rho * h, rho * h.powi(3) / 12.0);
             let k = navier_matrix(&s, a, b, m, n, TwistCoupling::Reddy);
             let root =
@@ -236,7 +245,7 @@ mod tests {
 
     #[test]
     fn square_isotropic_plate_is_symmetric_in_mode_indices() {
-        let s = Laminate::isotropic(200e9, 0.3, 5.76e-3).section_stiffness(5.0 / 6.0);
+        let s = crate::model::fixtures::steel_section();
         let k13 = modal_stiffness_n_per_m3(&s, 0.1, 0.1, 1, 3, TwistCoupling::Reddy);
         let k31 = modal_stiffness_n_per_m3(&s, 0.1, 0.1, 3, 1, TwistCoupling::Reddy);
         crate::assert_rel!(k13, k31, 1e-12);

@@ -257,13 +257,7 @@ mod tests {
     use super::*;
 
     fn steel(a: f64, b: f64) -> Plate {
-        Plate::new(
-            a,
-            b,
-            7800.0,
-            Laminate::isotropic(200e9, 0.3, 5.76e-3),
-            5.0 / 6.0,
-        )
+        crate::model::fixtures::steel_plate(a, b)
     }
 
     #[test]

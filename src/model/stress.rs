@@ -60,13 +60,18 @@ pub fn ply_stress_weights(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::laminate::Laminate;
 
     #[test]
     fn thin_isotropic_plate_matches_classical_bending_stress() {
         // Classical plate, one mode: σx = −E z/(1−ν²)(w,xx + ν w,yy) = E z/(1−ν²)(α² + ν β²) W at the centre.
-        let (e, nu, h) = (200e9, 0.3, 1e-4);
-        let plate = Plate::new(1.0, 0.8, 7800.0, Laminate::isotropic(e, nu, h), 5.0 / 6.0);
+        // Table 1's steel, 0.1 mm thick, 1 m × 0.8 m.
+        let h = 1e-4;
+        let plate = Plate {
+            laminate: crate::model::fixtures::steel_laminate(h),
+            ..crate::model::fixtures::steel_plate(1.0, 0.8)
+        };
+        let steel = &crate::model::fixtures::paper().steel;
+        let (e, nu) = (steel.youngs_modulus_pa, steel.poisson_ratio);
         let z = h / 2.0;
         let (s11, s22) = ply_stress_weights(&plate, 1, 0.5, 0.4, z).unwrap();
         let (a, b) = (std::f64::consts::PI / 1.0, std::f64::consts::PI / 0.8);

@@ -153,17 +153,10 @@ pub fn wet_modes_with_rotary_inertia(
 mod tests {
     use super::*;
     use crate::model::added_mass::AddedMassModel;
-    use crate::model::laminate::Laminate;
 
     #[test]
     fn one_mode_wet_frequency_equals_the_uncoupled_one() {
-        let plate = Plate::new(
-            0.1,
-            0.1,
-            7800.0,
-            Laminate::isotropic(200e9, 0.3, 5.76e-3),
-            5.0 / 6.0,
-        );
+        let plate = crate::model::fixtures::steel_plate(0.1, 0.1);
         let wet = coupled_wet_modes(&plate, &Fluid::SEA_WATER, 1).unwrap();
         let uncoupled = plate.frequency_in_water_hz(
             &Fluid::SEA_WATER,
@@ -176,13 +169,7 @@ mod tests {
 
     #[test]
     fn the_degenerate_pair_of_a_square_plate_mixes_in_water() {
-        let plate = Plate::new(
-            0.1,
-            0.1,
-            7800.0,
-            Laminate::isotropic(200e9, 0.3, 5.76e-3),
-            5.0 / 6.0,
-        );
+        let plate = crate::model::fixtures::steel_plate(0.1, 0.1);
         let wet = coupled_wet_modes(&plate, &Fluid::SEA_WATER, 2).unwrap();
         // The (1,3)/(3,1) pair: two wet modes dominated by one of them, each near half.
         let pair: Vec<&WetMode> = wet
