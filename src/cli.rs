@@ -544,21 +544,20 @@ fn simulate_command(
     let summary = match file {
         Some(path) => {
             let mut f = OutputFile::create(&path, Ownership::FirstLine(simulate::CSV_HEADER))?;
-            let w = std::io::BufWriter::with_capacity(WRITE_BUFFER_BYTES, &mut f);
-            let mut csv = CsvRows::after_header(w, simulate::CSV_HEADER);
+            let mut csv = CsvRows::numbers_after_header(&mut f, simulate::CSV_HEADER);
             let summary = simulate::run(&system, &solver, &[], control, |row, _| {
                 csv.numbers(&simulate::csv_numbers(row))
             })
             .map_err(named)?;
             csv.into_inner()
-                .and_then(|mut w| w.flush())
+                .and_then(|w| w.flush())
                 .with_context(|| format!("{}: cannot write", path.display()))?;
             let target = f.commit()?;
             say!("written to {}", target.display());
             summary
         }
         None => {
-            let mut csv = CsvRows::with_header(out.writer()?, simulate::CSV_HEADER)
+            let mut csv = CsvRows::numbers_with_header(out.writer()?, simulate::CSV_HEADER)
                 .context("writing to standard output")?;
             let summary = simulate::run(&system, &solver, &[], control, |row, _| {
                 csv.numbers(&simulate::csv_numbers(row))
@@ -616,7 +615,7 @@ fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> an
         p_total_pa: x.p_total_pa,
         p_scattered_pa: x.p_total_pa - 2.0 * wave.pressure_pa(x.t_s),
     });
-    let mut csv = CsvRows::after_header(
+    let mut csv = CsvRows::numbers_after_header(
         Vec::with_capacity(64 * (history.len() / every + 2)),
         simulate::CSV_HEADER,
     );

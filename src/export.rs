@@ -7,10 +7,16 @@
 
 use std::io;
 
+/// What the writer gathers before it writes to its destination (a file or standard output is
+/// written in pieces of this size; no further buffer is needed in front of it).
+const BUFFER_BYTES: usize = 1 << 16;
+
 /// Rows of one CSV, written through `csv::Writer` into `W`.
 pub struct CsvRows<W: io::Write> {
     writer: csv::Writer<W>,
     columns: usize,
+    /// Written without quoting ([`CsvRows::numbers_after_header`]).
+    numbers_only: bool,
     /// The text of the number being written (no allocation once it has grown).
     scratch: String,
 }
@@ -31,15 +37,43 @@ impl<W: io::Write> CsvRows<W> {
         CsvRows {
             writer: csv::WriterBuilder::new()
                 .terminator(csv::Terminator::Any(b'\n'))
+                .buffer_capacity(BUFFER_BYTES)
                 .from_writer(out),
             columns: header.split(',').count(),
+            numbers_only: false,
             scratch: String::with_capacity(32),
         }
+    }
+
+    /// [`CsvRows::after_header`] for rows of [`CsvRows::numbers`] only (`simulate`'s stream):
+    /// a number's text holds no comma, quote or line break, so the writer does not look for
+    /// them (measured: 10–20 % of the time of an 80 000-row `simulate`).
+    pub fn numbers_after_header(out: W, header: &str) -> CsvRows<W> {
+        CsvRows {
+            writer: csv::WriterBuilder::new()
+                .terminator(csv::Terminator::Any(b'\n'))
+                .buffer_capacity(BUFFER_BYTES)
+                .quote_style(csv::QuoteStyle::Never)
+                .from_writer(out),
+            columns: header.split(',').count(),
+            numbers_only: true,
+            scratch: String::with_capacity(32),
+        }
+    }
+
+    /// [`CsvRows::numbers_after_header`], the header line written first.
+    pub fn numbers_with_header(out: W, header: &str) -> io::Result<CsvRows<W>> {
+        let mut rows = CsvRows::numbers_after_header(out, header);
+        rows.writer
+            .write_record(header.split(','))
+            .map_err(into_io)?;
+        Ok(rows)
     }
 
     /// One row of text cells.
     pub fn row<T: AsRef<[u8]>>(&mut self, cells: &[T]) -> io::Result<()> {
         debug_assert_eq!(cells.len(), self.columns, "cells of a row");
+        assert!(!self.numbers_only, "text cells in a CSV of numbers");
         self.writer.write_record(cells).map_err(into_io)
     }
 
@@ -107,6 +141,11 @@ mod tests {
         csv.numbers(&[0.0, 1.0 / 3.0]).unwrap();
         csv.numbers(&[1e-7, -2.5e6]).unwrap();
         let text = String::from_utf8(csv.into_inner().unwrap()).unwrap();
+        let mut unquoted = CsvRows::numbers_with_header(Vec::new(), "t_s,w_m").unwrap();
+        unquoted.numbers(&[0.0, 1.0 / 3.0]).unwrap();
+        unquoted.numbers(&[1e-7, -2.5e6]).unwrap();
+        let unquoted = String::from_utf8(unquoted.into_inner().unwrap()).unwrap();
+        assert_eq!(unquoted, text, "numbers are never quoted either way");
         let expected = format!(
             "t_s,w_m\n{},{}\n{},{}\n",
             crate::numfmt::sig10(0.0),

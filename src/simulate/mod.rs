@@ -700,7 +700,7 @@ pub fn csv_numbers(s: &Sample) -> [f64; 5] {
 
 /// The history as CSV, header first.
 pub fn to_csv(history: &History) -> String {
-    let mut csv = crate::export::CsvRows::with_header(
+    let mut csv = crate::export::CsvRows::numbers_with_header(
         Vec::with_capacity(64 * (history.samples.len() + 1)),
         CSV_HEADER,
     )
