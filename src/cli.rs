@@ -511,7 +511,8 @@ fn simulate_command(
     let named = |e: simulate::SimulationError| {
         anyhow::Error::new(e).context(scenario.display().to_string())
     };
-    let steps = simulate::check_run(&system, &solver).map_err(named)?;
+    let checked = simulate::check_run(&system, &solver).map_err(named)?;
+    let steps = checked.steps();
     // The paper's step rule, Sec. 2.1, for this case (on stderr: stdout is the CSV).
     let rule = system.paper_step_rule_s();
     say!(
@@ -545,10 +546,11 @@ fn simulate_command(
         Some(path) => {
             let mut f = OutputFile::create(&path, Ownership::FirstLine(simulate::CSV_HEADER))?;
             let mut csv = CsvRows::numbers_after_header(&mut f, simulate::CSV_HEADER);
-            let summary = simulate::run(&system, &solver, &[], control, |row, _| {
-                csv.numbers(&simulate::csv_numbers(row))
-            })
-            .map_err(named)?;
+            let summary = checked
+                .run(&[], control, |row, _| {
+                    csv.numbers(&simulate::csv_numbers(row))
+                })
+                .map_err(named)?;
             csv.into_inner()
                 .and_then(|w| w.flush())
                 .with_context(|| format!("{}: cannot write", path.display()))?;
@@ -559,10 +561,11 @@ fn simulate_command(
         None => {
             let mut csv = CsvRows::numbers_with_header(out.writer()?, simulate::CSV_HEADER)
                 .context("writing to standard output")?;
-            let summary = simulate::run(&system, &solver, &[], control, |row, _| {
-                csv.numbers(&simulate::csv_numbers(row))
-            })
-            .map_err(named)?;
+            let summary = checked
+                .run(&[], control, |row, _| {
+                    csv.numbers(&simulate::csv_numbers(row))
+                })
+                .map_err(named)?;
             csv.flush().context("writing to standard output")?;
             summary
         }

@@ -351,7 +351,8 @@ impl Scenario {
         let solver = self
             .solver
             .ok_or_else(|| self.missing("solver", "`simulate`"))?;
-        if solver.cavitation && matches!(structure, Structure::Plate { .. }) {
+        let rigid = matches!(structure, Structure::Rigid(..));
+        if solver.cavitation && !crate::simulate::cavitation_modelled(rigid) {
             return Err(InputError::Field {
                 file: self.file.clone(),
                 field: "solver.cavitation".into(),

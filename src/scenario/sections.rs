@@ -619,7 +619,7 @@ fn parse_solver(v: &Validator, s: RawSolver, model: FluidModel) -> Result<Solver
     };
     let time_step_s = v.within("solver.time_step", s.time_step, TIME_STEP_S)?;
     let duration_s = v.within("solver.duration", s.duration, DURATION_S)?;
-    if time_step_s >= duration_s {
+    if !crate::simulate::time_step_fits(time_step_s, duration_s) {
         return Err(v.err(
             "solver.time_step",
             time_step_s,

@@ -64,7 +64,7 @@ pub const MAX_MODE_STEPS: f64 = 1e11;
 #[derive(Debug, thiserror::Error)]
 pub enum SimulationError {
     #[error(
-        "cavitation is modelled for the one-mode rigid plate only (Sec. 2.1); this system has {modes} modes"
+        "cavitation is modelled for the rigid plate only (Sec. 2.1); this system is a plate of {modes} modes"
     )]
     CavitationNeedsRigidPlate { modes: usize },
     #[error(
@@ -230,16 +230,64 @@ impl RunControl<'_> {
 /// (also the block length of the blocked loops).
 const POLL_EVERY_STEPS: u64 = 4096;
 
+/// Input rule, defined once: the time step is positive and below the duration. [`check_run`]
+/// applies it to a run; the scenario reader to the file's `solver` table, naming the field.
+pub fn time_step_fits(time_step_s: f64, duration_s: f64) -> bool {
+    time_step_s > 0.0 && time_step_s < duration_s
+}
+
+/// Input rule, defined once: cavitation (the total pressure clamped at zero, Sec. 2.1) is
+/// modelled for the rigid plate only. [`check_run`] applies it to a built system (rigid: no
+/// plate modes); the scenario reader to the file's structure, naming `solver.cavitation`.
+pub fn cavitation_modelled(rigid_plate: bool) -> bool {
+    rigid_plate
+}
+
+/// A run that passed [`check_run`]: [`CheckedRun::run`] integrates it without checking again.
+#[derive(Debug, Clone, Copy)]
+pub struct CheckedRun<'a> {
+    system: &'a ModalSystem,
+    solver: &'a Solver,
+    steps: u64,
+}
+
+impl CheckedRun<'_> {
+    /// The number of steps the run takes.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// [`run`] of the checked system and solver.
+    pub fn run(
+        self,
+        extra_probes: &[Vec<f64>],
+        control: RunControl,
+        observe: impl FnMut(&Sample, &[f64]) -> std::io::Result<()>,
+    ) -> Result<RunSummary, SimulationError> {
+        run_checked(
+            self.system,
+            self.solver,
+            self.steps,
+            extra_probes,
+            control,
+            observe,
+        )
+    }
+}
+
 /// Check a run before it starts: step, cavitation, work, the finiteness of every coefficient and
 /// the stability of the scheme at this step.
-pub fn check_run(system: &ModalSystem, solver: &Solver) -> Result<u64, SimulationError> {
-    if !(solver.time_step_s > 0.0 && solver.time_step_s < solver.duration_s) {
+pub fn check_run<'a>(
+    system: &'a ModalSystem,
+    solver: &'a Solver,
+) -> Result<CheckedRun<'a>, SimulationError> {
+    if !time_step_fits(solver.time_step_s, solver.duration_s) {
         return Err(SimulationError::BadTimeStep {
             time_step_s: solver.time_step_s,
             duration_s: solver.duration_s,
         });
     }
-    if solver.cavitation && system.modes.len() != 1 {
+    if solver.cavitation && !cavitation_modelled(system.plate_modes.is_empty()) {
         return Err(SimulationError::CavitationNeedsRigidPlate {
             modes: system.modes.len(),
         });
@@ -269,7 +317,11 @@ pub fn check_run(system: &ModalSystem, solver: &Solver) -> Result<u64, Simulatio
             unstable: u,
         }
     })?;
-    Ok(steps)
+    Ok(CheckedRun {
+        system,
+        solver,
+        steps,
+    })
 }
 
 /// The work of one step of `system` in mode-steps: its modes, or for modes coupled through the
@@ -319,9 +371,20 @@ pub fn run(
     solver: &Solver,
     extra_probes: &[Vec<f64>],
     control: RunControl,
+    observe: impl FnMut(&Sample, &[f64]) -> std::io::Result<()>,
+) -> Result<RunSummary, SimulationError> {
+    check_run(system, solver)?.run(extra_probes, control, observe)
+}
+
+/// [`run`] after its check.
+fn run_checked(
+    system: &ModalSystem,
+    solver: &Solver,
+    steps: u64,
+    extra_probes: &[Vec<f64>],
+    control: RunControl,
     mut observe: impl FnMut(&Sample, &[f64]) -> std::io::Result<()>,
 ) -> Result<RunSummary, SimulationError> {
-    let steps = check_run(system, solver)?;
     let dt = solver.time_step_s;
     let every = solver.output_every.max(1);
     let mut stepper = Stepper::new(solver.scheme, system, dt);

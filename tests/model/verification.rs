@@ -683,3 +683,25 @@ fn a_run_is_cancelled_through_its_run_control() {
         assert!(run_streamed(&system, &sv, &[], control, |_, _| Ok(())).is_ok());
     }
 }
+
+/// Issue 25: the cavitation rule is one rule (`simulate::cavitation_modelled`) for the scenario
+/// reader and the pre-run check. The check once allowed cavitation on any one-mode system, a
+/// one-mode plate among them, which the scenario refused; now both refuse every plate.
+#[test]
+fn cavitation_is_refused_on_a_plate_of_one_mode_as_on_any_plate() {
+    use undex_daa::simulate::{SimulationError, check_run};
+    let mut sv = solver(Scheme::Nsfd, 1e-7, 1e-4);
+    sv.cavitation = true;
+    let one_mode_plate = steel_step(1);
+    assert_eq!(one_mode_plate.modes.len(), 1);
+    let refused = check_run(&one_mode_plate, &sv).map(|c| c.steps());
+    assert!(
+        matches!(
+            refused,
+            Err(SimulationError::CavitationNeedsRigidPlate { modes: 1 })
+        ),
+        "{refused:?}"
+    );
+    let rigid = rigid_system();
+    assert_eq!(check_run(&rigid, &sv).map(|c| c.steps()).unwrap(), 1000);
+}
