@@ -17,7 +17,7 @@
 //! each baffled, on the modal retarded kernels (`plates.rs`).
 
 use crate::error::HarnessError;
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Tolerance};
 use crate::harness::curves::{Curve, metrics_table};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::output::Table;
@@ -151,11 +151,10 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     checks.add(Check {
         name: "DAA1 baffled with the exact added mass: peak deflection against exact acoustics".into(),
         source: "exact solution: the retarded Rayleigh integral of the baffled rigid plate (src/model/retarded.rs, Δt = 0.1 µs, second order); DAA1 with the exact integrator".into(),
-        computed: (w_daa1 - w_exact).abs() / w_exact,
-        reference: 0.0,
-        unit: "–".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(PEAK_ACCURACY, "declared before the run: DAA1 is exact at both ends, a few per cent expected in between"),
+        computed: w_daa1,
+        reference: w_exact,
+        unit: "m".into(),
+        tolerance: Tolerance::relative(PEAK_ACCURACY, "declared before the run: DAA1 is exact at both ends, a few per cent expected in between"),
         ..Check::default()
     });
 
@@ -388,11 +387,10 @@ fn cavitation_comparison(
     checks.add(Check {
         name: "with cavitation: DAA1 baffled (exact added mass), time of the first cut-off against exact acoustics".into(),
         source: "exact solution: the retarded Rayleigh integral of the baffled rigid plate with the total pressure limited at zero (src/model/retarded.rs); DAA1 with the same limit (Sec. 3.1)".into(),
-        computed: (daa1_cut - exact_cut).abs() / exact_cut,
-        reference: 0.0,
-        unit: "–".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(PEAK_ACCURACY, "the 5 % declared for the peak: the same cut-off in both, DAA1 exact at both ends"),
+        computed: daa1_cut,
+        reference: exact_cut,
+        unit: "s".into(),
+        tolerance: Tolerance::relative(PEAK_ACCURACY, "the 5 % declared for the peak: the same cut-off in both, DAA1 exact at both ends"),
         ..Check::default()
     });
     let (_, t_peak) = exact_curve.peak();

@@ -144,11 +144,10 @@ pub fn plate_section(
     checks.add(Check {
         name: format!("{short}: DAA1 baffled with the exact added-mass matrix, peak deflection against exact acoustics"),
         source: format!("exact solution: the modal retarded kernels of the baffled plate ({n} modes, Δt = {} µs, second order; src/model/retarded_plate.rs); DAA1 on the same modes with the exact integrator", sig(dt_s * 1e6, 2)),
-        computed: (w_coupled - w_exact).abs() / w_exact,
-        reference: 0.0,
-        unit: "–".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(peak_accuracy, "declared before the run: DAA1 is exact at both ends, a few per cent expected in between"),
+        computed: w_coupled,
+        reference: w_exact,
+        unit: "m".into(),
+        tolerance: Tolerance::relative(peak_accuracy, "declared before the run: DAA1 is exact at both ends, a few per cent expected in between"),
         ..Check::default()
     });
 
