@@ -15,6 +15,8 @@ const PALETTE: [RGBColor; 7] = [
     RGBColor(90, 90, 90),
     RGBColor(0, 160, 170),
 ];
+/// How many series of one panel the renderer draws in styles of their own (one colour each).
+pub const DISTINCT_STYLES: usize = PALETTE.len();
 const MAX_POINTS: usize = 1500;
 
 fn decimate(points: &[(f64, f64)]) -> Vec<(f64, f64)> {

@@ -1,11 +1,56 @@
 //! Every figure of the report rendered to PNG (`target/figures-png/`), so that it can be looked
-//! at as a reader sees it, and checked for what a reader needs: it renders, it is not blank, and
-//! every series of every panel has points.
+//! at as a reader sees it, and checked for what a reader needs: it renders, it is not blank,
+//! every series of every panel has points and a style of its own, and every text (titles, tick
+//! labels, legends, point labels), as laid out by the renderer with a real font, lies inside the
+//! canvas.
 use resvg::{tiny_skia, usvg};
 use std::path::{Path, PathBuf};
 
-/// Render `svg` to a PNG at `path`; returns the share of pixels that are not white.
-pub fn render_png(svg: &str, path: &Path) -> f64 {
+/// What a rendered figure shows a reader: the share of pixels that are not white, the canvas
+/// size and every text with its laid-out box.
+pub struct Rendered {
+    pub ink: f64,
+    pub size: (f32, f32),
+    pub texts: Vec<(String, usvg::Rect)>,
+}
+
+impl Rendered {
+    /// The texts whose box reaches outside the canvas (by more than half a pixel).
+    pub fn texts_outside_the_canvas(&self) -> Vec<String> {
+        let (w, h) = self.size;
+        self.texts
+            .iter()
+            .filter(|(_, b)| {
+                b.left() < -0.5 || b.top() < -0.5 || b.right() > w + 0.5 || b.bottom() > h + 0.5
+            })
+            .map(|(t, b)| {
+                format!(
+                    "\"{t}\" at x {:.0}..{:.0}, y {:.0}..{:.0}",
+                    b.left(),
+                    b.right(),
+                    b.top(),
+                    b.bottom()
+                )
+            })
+            .collect()
+    }
+}
+
+fn texts_in(group: &usvg::Group, out: &mut Vec<(String, usvg::Rect)>) {
+    for node in group.children() {
+        match node {
+            usvg::Node::Group(g) => texts_in(g, out),
+            usvg::Node::Text(t) => {
+                let text: String = t.chunks().iter().map(|c| c.text()).collect();
+                out.push((text, t.abs_bounding_box()));
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Render `svg` to a PNG at `path`, with what a reader sees of it.
+pub fn render(svg: &str, path: &Path) -> Rendered {
     let mut options = usvg::Options::default();
     let fonts = options.fontdb_mut();
     fonts.load_system_fonts();
@@ -31,7 +76,13 @@ pub fn render_png(svg: &str, path: &Path) -> f64 {
         .iter()
         .filter(|p| (p.red(), p.green(), p.blue()) != (255, 255, 255))
         .count();
-    inked as f64 / pixmap.pixels().len() as f64
+    let mut texts = Vec::new();
+    texts_in(tree.root(), &mut texts);
+    Rendered {
+        ink: inked as f64 / pixmap.pixels().len() as f64,
+        size: (tree.size().width(), tree.size().height()),
+        texts,
+    }
 }
 
 pub fn png_folder() -> PathBuf {
@@ -62,9 +113,34 @@ fn every_figure_renders_to_png_with_ink_and_data() {
                     );
                 }
             }
+            for p in &f.panels {
+                assert!(
+                    p.series.len() <= undex_daa::report::svg::DISTINCT_STYLES,
+                    "{}: {} has {} series, more than the {} styles the renderer tells apart",
+                    f.file_name,
+                    p.title,
+                    p.series.len(),
+                    undex_daa::report::svg::DISTINCT_STYLES
+                );
+            }
             let svg = undex_daa::report::svg::render_svg(&f.panels, f.columns);
             let png = dir.join(f.file_name.replace(".svg", ".png"));
-            let ink = render_png(&svg, &png);
+            let shown = render(&svg, &png);
+            assert!(
+                shown.texts.len() > 10,
+                "{}: {} texts laid out (titles, ticks, legend)",
+                f.file_name,
+                shown.texts.len()
+            );
+            let outside = shown.texts_outside_the_canvas();
+            assert!(
+                outside.is_empty(),
+                "{}: text outside the {:.0} × {:.0} canvas: {outside:?}",
+                f.file_name,
+                shown.size.0,
+                shown.size.1
+            );
+            let ink = shown.ink;
             assert!(
                 ink > 0.01 && ink < 0.6,
                 "{}: {:.3} of the pixels inked",
@@ -79,8 +155,13 @@ fn every_figure_renders_to_png_with_ink_and_data() {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("report/timing_work_precision.svg"),
     )
     .unwrap();
-    let ink = render_png(&timing, &dir.join("timing_work_precision.png"));
-    assert!(ink > 0.01, "timing figure: {ink:.3} inked");
+    let shown = render(&timing, &dir.join("timing_work_precision.png"));
+    assert!(shown.ink > 0.01, "timing figure: {:.3} inked", shown.ink);
+    let outside = shown.texts_outside_the_canvas();
+    assert!(
+        outside.is_empty(),
+        "timing figure: text outside the canvas: {outside:?}"
+    );
     assert_eq!(rendered, 14, "every figure of the report");
 }
 
@@ -91,6 +172,32 @@ fn the_sweep_map_renders_to_png() {
     let svg =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/sweep/sweep.svg"))
             .unwrap();
-    let ink = render_png(&svg, &png_folder().join("sweep.png"));
-    assert!(ink > 0.01 && ink < 0.8, "sweep map: {ink:.3} inked");
+    let shown = render(&svg, &png_folder().join("sweep.png"));
+    assert!(
+        shown.ink > 0.01 && shown.ink < 0.8,
+        "sweep map: {:.3} inked",
+        shown.ink
+    );
+    let outside = shown.texts_outside_the_canvas();
+    assert!(
+        outside.is_empty(),
+        "sweep map: text outside the canvas: {outside:?}"
+    );
+}
+
+/// The canvas check sees a text that runs past the edge (a long label near the right border),
+/// and passes one inside.
+#[test]
+fn a_text_past_the_canvas_edge_is_seen() {
+    let svg = |x: u32| {
+        format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100"><text x="{x}" y="50" font-family="sans-serif" font-size="12">a label of some length</text></svg>"#
+        )
+    };
+    let dir = png_folder();
+    let inside = render(&svg(10), &dir.join("canvas_check_inside.png"));
+    assert_eq!(inside.texts.len(), 1);
+    assert!(inside.texts_outside_the_canvas().is_empty());
+    let past = render(&svg(150), &dir.join("canvas_check_past.png"));
+    assert_eq!(past.texts_outside_the_canvas().len(), 1);
 }
