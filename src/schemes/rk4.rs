@@ -118,29 +118,44 @@ impl Rk4 {
     /// the step runs.
     pub fn counted_mode_step() -> super::real::Counts {
         super::real::count(|counter| {
-            let t = |x: f64| Tally::new(x, counter);
-            let c = ModeCoefficients {
-                omega_sq: t(1e8),
-                load: t(0.5),
-                rate: t(0.5),
-                decay_rate: t(1e4),
-            };
-            let f = Stage {
-                pi: t(1e6),
-                dpi: t(-1e9),
-            };
-            let k = StepConstants {
-                h: t(1e-7),
-                half_h: t(5e-8),
-                sixth_h: t(1e-7 / 6.0),
-                two: t(2.0),
-                areal_mass: t(10.0),
-                impedance: t(1.5e6),
-            };
-            let mut y = [t(1e-4), t(1.0), t(1e6)];
+            let (c, f, k, mut y) = tallied_inputs(counter);
             update(&c, &mut y, &[f, f, f], &k);
         })
     }
+}
+
+/// One mode's inputs of plausible size as [`Tally`] values on `counter`: what the counts run
+/// the update (or the right-hand side) on.
+type TalliedInputs<'a> = (
+    ModeCoefficients<Tally<'a>>,
+    Stage<Tally<'a>>,
+    StepConstants<Tally<'a>>,
+    [Tally<'a>; 3],
+);
+
+fn tallied_inputs(counter: &std::cell::Cell<u64>) -> TalliedInputs<'_> {
+    let t = |x: f64| Tally::new(x, counter);
+    (
+        ModeCoefficients {
+            omega_sq: t(1e8),
+            load: t(0.5),
+            rate: t(0.5),
+            decay_rate: t(1e4),
+        },
+        Stage {
+            pi: t(1e6),
+            dpi: t(-1e9),
+        },
+        StepConstants {
+            h: t(1e-7),
+            half_h: t(5e-8),
+            sixth_h: t(1e-7 / 6.0),
+            two: t(2.0),
+            areal_mass: t(10.0),
+            impedance: t(1.5e6),
+        },
+        [t(1e-4), t(1.0), t(1e6)],
+    )
 }
 
 #[cfg(test)]
@@ -153,26 +168,7 @@ mod tests {
     #[test]
     fn right_hand_side_evaluations_are_counted_where_they_happen() {
         let twice = super::super::real::count(|counter| {
-            let t = |x: f64| super::super::real::Tally::new(x, counter);
-            let c = ModeCoefficients {
-                omega_sq: t(1e8),
-                load: t(0.5),
-                rate: t(0.5),
-                decay_rate: t(1e4),
-            };
-            let f = Stage {
-                pi: t(1e6),
-                dpi: t(-1e9),
-            };
-            let k = StepConstants {
-                h: t(1e-7),
-                half_h: t(5e-8),
-                sixth_h: t(1e-7 / 6.0),
-                two: t(2.0),
-                areal_mass: t(10.0),
-                impedance: t(1.5e6),
-            };
-            let y = [t(1e-4), t(1.0), t(1e6)];
+            let (c, f, k, y) = tallied_inputs(counter);
             rate(&c, y, &f, &k);
             rate(&c, y, &f, &k);
         });
