@@ -1,5 +1,5 @@
 //! The number type of the per-mode updates. Each scheme writes its update of one mode once,
-//! generic over [`Real`]; the step loops run it on `f64`, and [`count_operations`] runs the very
+//! generic over [`Real`]; the step loops run it on `f64`, and [`count`] runs the very
 //! same code on [`Tally`], which counts every floating-point operation. That makes "work per
 //! step" a count, independent of the machine, where a clock would not be.
 
