@@ -154,6 +154,7 @@ fn the_lower_layers_import_nothing_of_the_harness_the_report_or_the_cli() {
         "src/reference.rs",
         "src/numfmt.rs",
         "src/parallel.rs",
+        "src/export.rs",
     ];
     let mut files = Vec::new();
     for part in lower {
