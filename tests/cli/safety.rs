@@ -878,6 +878,37 @@ fn the_run_summary_states_the_peak_and_warns_outside_the_linear_range() {
     );
 }
 
+/// Issue 23: the two warnings of the summary that the paper's own limits call for, through the
+/// binary: a peak at the very end of the run (the maximum may come later: a lower bound), and a
+/// decay time below 2.1 T0 with T0 = 1/(4 f0) (Sec. 3.3, 5.2.2), where cavitation the plate
+/// model does not carry starts to matter. The example as shipped gets neither.
+#[test]
+fn the_summary_warns_of_a_peak_at_the_end_and_of_a_short_decay() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |text: &str| {
+        let path = write(dir.path(), "s.toml", text);
+        let o = bin().arg("simulate").arg(&path).output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        stderr(&o)
+    };
+    let example = example("cfrp_exponential.toml");
+    let shipped = run(&example);
+    assert!(!shipped.contains("at the end of the run"), "{shipped}");
+    assert!(!shipped.contains("τ/T0"), "{shipped}");
+    // 20 µs: the deflection is still rising when the run ends.
+    let short = run(&example.replace("duration = 1e-3", "duration = 2e-5"));
+    assert!(
+        short.contains("warning: the peak |w| is at the end of the run"),
+        "{short}"
+    );
+    // τ = 0.1 ms against T0 = 86 µs: τ/T0 ≈ 1.2.
+    let fast = run(&example.replace("decay_time = 1.3e-3", "decay_time = 1e-4"));
+    assert!(
+        fast.contains("warning: τ/T0 = ") && fast.contains("is below 2.1"),
+        "{fast}"
+    );
+}
+
 #[test]
 fn input_files_that_are_not_regular_files_fail_at_once() {
     let dir = tempfile::tempdir().unwrap();
