@@ -742,3 +742,43 @@ fn simulate_runs_the_exact_acoustics_of_the_baffled_plate() {
         simulate_is_refused_naming(&scenario(dir.path(), name, &text), needle);
     }
 }
+
+/// Issue 23: set-up phases once ran for minutes before the first result (`modes --coupled` at
+/// 40 modes per direction over 60 s). Their work is estimated before any of it starts and a
+/// phase past the cap is refused at once, the estimate and the field in the message: the wet
+/// eigenproblem of 1600 coupled modes, and a run with the full exact added-mass matrix.
+#[test]
+fn set_up_phases_past_their_cap_are_refused_before_they_start() {
+    let dir = tempfile::tempdir().unwrap();
+    let heavy = scenario(
+        dir.path(),
+        "heavy.toml",
+        &PLATE.replace("modes = 2", "modes = 40"),
+    );
+    let start = std::time::Instant::now();
+    expect_input_error(
+        &["modes", "--coupled", heavy.to_str().unwrap()],
+        &[
+            "heavy.toml",
+            "structure.modes",
+            "40",
+            "multiply–adds before the first result",
+        ],
+    );
+    let run = format!(
+        "{}\n[load]\nkind = \"step\"\npeak_pressure = 1e6\n[solver]\nscheme = \"exact\"\ntime_step = 1e-7\nduration = 1e-4\n",
+        PLATE
+            .replace("modes = 2", "modes = 30")
+            .replace("\"improved\"", "\"rayleigh_coupled\"")
+    );
+    let run = scenario(dir.path(), "coupled_run.toml", &run);
+    expect_input_error(
+        &["simulate", run.to_str().unwrap()],
+        &["coupled_run.toml", "structure.modes", "matrix exponential"],
+    );
+    assert!(
+        start.elapsed() < std::time::Duration::from_secs(5),
+        "refused at once, not after the work: {:?}",
+        start.elapsed()
+    );
+}
