@@ -626,8 +626,7 @@ fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> an
         csv.numbers(&simulate::csv_numbers(&r))
             .expect("writing to memory");
     }
-    let text =
-        String::from_utf8(csv.into_inner().expect("writing to memory")).expect("ASCII numbers");
+    let text = csv.into_string();
     match file {
         Some(path) => {
             // The output file writes the header line itself.

@@ -24,50 +24,48 @@ pub struct CsvRows<W: io::Write> {
 impl<W: io::Write> CsvRows<W> {
     /// A CSV whose header line (`header`, comma separated) is written first.
     pub fn with_header(out: W, header: &str) -> io::Result<CsvRows<W>> {
-        let mut rows = CsvRows::after_header(out, header);
-        rows.writer
-            .write_record(header.split(','))
-            .map_err(into_io)?;
-        Ok(rows)
+        CsvRows::after_header(out, header).header_written(header)
     }
 
     /// The rows of a CSV whose header line `header` is already written (an output file that
     /// owns its first line, see [`crate::files::output_file`]).
     pub fn after_header(out: W, header: &str) -> CsvRows<W> {
-        CsvRows {
-            writer: csv::WriterBuilder::new()
-                .terminator(csv::Terminator::Any(b'\n'))
-                .buffer_capacity(BUFFER_BYTES)
-                .from_writer(out),
-            columns: header.split(',').count(),
-            numbers_only: false,
-            scratch: String::with_capacity(32),
-        }
+        CsvRows::new(out, header, false)
     }
 
     /// [`CsvRows::after_header`] for rows of [`CsvRows::numbers`] only (`simulate`'s stream):
     /// a number's text holds no comma, quote or line break, so the writer does not look for
     /// them (measured: 10–20 % of the time of an 80 000-row `simulate`).
     pub fn numbers_after_header(out: W, header: &str) -> CsvRows<W> {
-        CsvRows {
-            writer: csv::WriterBuilder::new()
-                .terminator(csv::Terminator::Any(b'\n'))
-                .buffer_capacity(BUFFER_BYTES)
-                .quote_style(csv::QuoteStyle::Never)
-                .from_writer(out),
-            columns: header.split(',').count(),
-            numbers_only: true,
-            scratch: String::with_capacity(32),
-        }
+        CsvRows::new(out, header, true)
     }
 
     /// [`CsvRows::numbers_after_header`], the header line written first.
     pub fn numbers_with_header(out: W, header: &str) -> io::Result<CsvRows<W>> {
-        let mut rows = CsvRows::numbers_after_header(out, header);
-        rows.writer
+        CsvRows::numbers_after_header(out, header).header_written(header)
+    }
+
+    fn new(out: W, header: &str, numbers_only: bool) -> CsvRows<W> {
+        let mut builder = csv::WriterBuilder::new();
+        builder
+            .terminator(csv::Terminator::Any(b'\n'))
+            .buffer_capacity(BUFFER_BYTES);
+        if numbers_only {
+            builder.quote_style(csv::QuoteStyle::Never);
+        }
+        CsvRows {
+            writer: builder.from_writer(out),
+            columns: header.split(',').count(),
+            numbers_only,
+            scratch: String::with_capacity(32),
+        }
+    }
+
+    fn header_written(mut self, header: &str) -> io::Result<CsvRows<W>> {
+        self.writer
             .write_record(header.split(','))
             .map_err(into_io)?;
-        Ok(rows)
+        Ok(self)
     }
 
     /// One row of text cells.
@@ -101,13 +99,21 @@ impl<W: io::Write> CsvRows<W> {
     }
 }
 
+impl CsvRows<Vec<u8>> {
+    /// The text of a CSV written to memory.
+    pub fn into_string(self) -> String {
+        let bytes = self.into_inner().expect("writing to memory");
+        String::from_utf8(bytes).expect("cells are UTF-8 text")
+    }
+}
+
 /// A whole CSV in memory: the header, then `rows`.
 pub fn to_string<R: AsRef<[u8]>>(header: &str, rows: impl IntoIterator<Item = Vec<R>>) -> String {
     let mut csv = CsvRows::with_header(Vec::new(), header).expect("writing to memory");
     for row in rows {
         csv.row(&row).expect("writing to memory");
     }
-    String::from_utf8(csv.into_inner().expect("writing to memory")).expect("UTF-8 cells")
+    csv.into_string()
 }
 
 /// A `csv` error as the I/O error it wraps (a full disk, a closed pipe keep their kind).

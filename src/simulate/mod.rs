@@ -771,5 +771,5 @@ pub fn to_csv(history: &History) -> String {
     for s in &history.samples {
         csv.numbers(&csv_numbers(s)).expect("writing to memory");
     }
-    String::from_utf8(csv.into_inner().expect("writing to memory")).expect("ASCII numbers")
+    csv.into_string()
 }
