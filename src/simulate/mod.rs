@@ -104,7 +104,7 @@ pub enum SimulationError {
         value: f64,
         t_s: f64,
     },
-    #[error("interrupted at t = {t_s} s: no result is written")]
+    #[error("interrupted at t = {} s: no result is written", crate::numfmt::sig(*t_s, 6))]
     Interrupted { t_s: f64 },
     #[error("writing the output")]
     Output(#[source] std::io::Error),
