@@ -5,7 +5,7 @@
 //! oscillation and its wet fundamental, with curve metrics against the exact coupled run. Used
 //! by the steel-step and CFRP cases.
 
-use super::compare::{Check, CheckList, Relation, Tolerance};
+use super::compare::{Check, CheckList, Kind, Relation, Tolerance};
 use super::curves::{history_curve, metrics, oscillation_period_s};
 use super::figure::{Panel, history_series};
 use super::output::Table;
@@ -192,7 +192,7 @@ impl AddedMassStudy {
             self.run(AddedMassModel::PAPER_IMPROVED),
         );
         let exact = self.reference();
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, "added_mass/exact_coupled_peak_change", Check {
             name: "exact coupled added mass changes the peak deflection only slightly".into(),
             source: format!(
                 "{case}: |w_max,exact coupled − w_max,Greenspon|/w_max,Greenspon, the exact integrator at Δt = 1 µs for both; Sec. 4.1 finds the same of the improved added mass (\"the improvement causes only slight changes to the central deflection results\")"
@@ -208,17 +208,22 @@ impl AddedMassStudy {
             (exact.period_s, greenspon.period_s, improved.period_s)
         else {
             // No period to compare: say so with a check that cannot pass silently.
-            checks.add(Check {
-                name: "the deflection oscillates twice within the run (period measurable)".into(),
-                source: format!("{case}: prominent maxima of w(t)"),
-                computed: f64::NAN,
-                reference: 0.0,
-                unit: "s".into(),
-                ..Check::default()
-            });
+            checks.add(
+                Kind::Verification,
+                "added_mass/period_measurable",
+                Check {
+                    name: "the deflection oscillates twice within the run (period measurable)"
+                        .into(),
+                    source: format!("{case}: prominent maxima of w(t)"),
+                    computed: f64::NAN,
+                    reference: 0.0,
+                    unit: "s".into(),
+                    ..Check::default()
+                },
+            );
             return;
         };
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, "added_mass/greenspon_period_shorter", Check {
             name: "period of w(t): Greenspon shorter than exact coupled added mass".into(),
             source: format!(
                 "{case}: Sec. 3.3 remarks that its DAA1 period (Greenspon) is \"slightly shorter\" than LS-DYNA/USA's; the exact coupled added mass, whose f_water/f_air meets LS-DYNA/USA's for every CFRP mode of Table 3 within the 1.5 % declared there, stands in for LS-DYNA/USA's here"
@@ -230,7 +235,7 @@ impl AddedMassStudy {
             tolerance: Tolerance::absolute(0.0, "one-sided: shorter"),
             ..Check::default()
         });
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, "added_mass/improved_period_closer", Check {
             name: "period of w(t): improved closer to exact coupled than Greenspon".into(),
             source: format!(
                 "{case}: |T_improved − T_exact| against |T_Greenspon − T_exact|; Sec. 4.1 finds that with the improved added mass \"the period of oscillation becomes more comparable to LS-DYNA/USA (DAA1)\", for which the exact coupled added mass stands in here"

@@ -101,6 +101,42 @@ impl fmt::Display for Status {
     }
 }
 
+/// What a check measures the model against: the report and `checks.csv` carry it, and tests
+/// select checks by it and by their id, never by their free-text names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+pub enum Kind {
+    /// The paper's own evidence: a value its tables, prose or figures print, or one of its
+    /// claims (the LS-DYNA/USA values it prints included).
+    #[default]
+    Reproduction,
+    /// Our numerics against an exact solution or an independent computation of the same
+    /// equations (the exact integrator, closed forms, limits, convergence, cost counts).
+    Verification,
+    /// Evidence the paper does not use: published benchmarks, the exact added mass, the exact
+    /// acoustics.
+    BeyondThePaper,
+}
+
+impl Kind {
+    pub const ALL: [Kind; 3] = [Kind::Reproduction, Kind::Verification, Kind::BeyondThePaper];
+    /// The label in `checks.csv`.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Kind::Reproduction => "reproduction",
+            Kind::Verification => "verification",
+            Kind::BeyondThePaper => "beyond_the_paper",
+        }
+    }
+    /// The heading in the report.
+    pub fn title(&self) -> &'static str {
+        match self {
+            Kind::Reproduction => "Reproduction (the paper's evidence)",
+            Kind::Verification => "Verification (exact and independent solutions)",
+            Kind::BeyondThePaper => "Beyond the paper (other published and exact evidence)",
+        }
+    }
+}
+
 /// A check as a case declares it: one struct literal, with the claim of the paper's prose it
 /// tests, if any (the claims ledger is derived from these). Defaults: relation "near",
 /// expected to pass, no claim.
@@ -108,6 +144,13 @@ impl fmt::Display for Status {
 pub struct Check {
     /// Filled in by [`CheckList::add`].
     pub case: String,
+    /// Stable key within the case, `group/item` (e.g. `whitney_pagano/a_h_10`): lower-case
+    /// ASCII letters, digits, `_`, `.` and `-`, unique in the case. Filled in by
+    /// [`CheckList::add`].
+    pub id: String,
+    /// Filled in by [`CheckList::add`].
+    pub kind: Kind,
+    /// Free text for readers.
     pub name: String,
     /// Provenance of the reference value (table/row/column, equation, sentence, exact solution).
     pub source: String,
@@ -178,14 +221,66 @@ impl CheckList {
         }
     }
 
-    /// Decide a check and add it.
-    pub fn add(&mut self, check: Check) -> &CheckRecord {
+    /// Decide a check of `kind` and add it under `id` (see [`Check::id`]).
+    pub fn add(&mut self, kind: Kind, id: impl Into<String>, check: Check) -> &CheckRecord {
         self.records.push(evaluate(Check {
             case: self.case.clone(),
+            id: id.into(),
+            kind,
             ..check
         }));
         self.records.last().expect("just added")
     }
+}
+
+impl Check {
+    /// The group of the id: the part before its first `/`.
+    pub fn group(&self) -> &str {
+        self.id.split('/').next().unwrap_or_default()
+    }
+}
+
+/// `text` as an id part: lower-case ASCII letters, digits and `.` kept, every other run of
+/// characters one `_` (`"0.100 m × 0.100 m plate"` → `"0.100_m_0.100_m_plate"`).
+pub fn slug(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        let c = c.to_ascii_lowercase();
+        if c.is_ascii_lowercase() || c.is_ascii_digit() || c == '.' {
+            out.push(c);
+        } else if !out.is_empty() && !out.ends_with('_') {
+            out.push('_');
+        }
+    }
+    out.trim_end_matches('_').to_string()
+}
+
+/// Whether an id is well formed: one or more `/`-separated parts of lower-case ASCII letters,
+/// digits, `_`, `.` and `-`.
+pub fn id_is_well_formed(id: &str) -> bool {
+    !id.is_empty()
+        && id.split('/').all(|part| {
+            !part.is_empty()
+                && part.bytes().all(|b| {
+                    b.is_ascii_lowercase() || b.is_ascii_digit() || matches!(b, b'_' | b'.' | b'-')
+                })
+        })
+}
+
+/// The ids of `records` that are malformed or repeated, with what is wrong; empty when all are
+/// well formed and unique.
+pub fn id_faults(records: &[CheckRecord]) -> Vec<String> {
+    let mut seen = std::collections::HashSet::new();
+    let mut faults = Vec::new();
+    for r in records {
+        let id = &r.check.id;
+        if !id_is_well_formed(id) {
+            faults.push(format!("{}: malformed id {id:?}", r.check.name));
+        } else if !seen.insert(id.as_str()) {
+            faults.push(format!("{}: repeated id {id:?}", r.check.name));
+        }
+    }
+    faults
 }
 
 #[cfg(test)]
@@ -195,6 +290,8 @@ mod tests {
     fn check(computed: f64, reference: f64, relation: Relation, expected: Expected) -> Status {
         evaluate(Check {
             case: "c".into(),
+            id: "g/n".into(),
+            kind: Kind::Verification,
             name: "n".into(),
             source: "s".into(),
             computed,
@@ -272,5 +369,37 @@ mod tests {
             check(f64::NAN, 1.0, Relation::AtMost, Expected::Pass),
             Status::Fail
         );
+    }
+
+    #[test]
+    fn ids_must_be_well_formed_and_unique() {
+        assert!(id_is_well_formed("whitney_pagano/a_h_10"));
+        assert!(id_is_well_formed("table3/row_1.f1-hz"));
+        for bad in ["", "a//b", "/a", "a/", "Mode 1", "a/B"] {
+            assert!(!id_is_well_formed(bad), "{bad:?}");
+        }
+        let mut list = CheckList::new("c");
+        let c = || Check {
+            name: "n".into(),
+            computed: 1.0,
+            reference: 1.0,
+            ..Check::default()
+        };
+        list.add(Kind::Reproduction, "g/a", c());
+        list.add(Kind::Reproduction, "g/b", c());
+        assert!(id_faults(&list.records).is_empty());
+        list.add(Kind::Verification, "g/a", c());
+        list.add(Kind::Verification, "G a", c());
+        assert_eq!(
+            id_faults(&list.records),
+            ["n: repeated id \"g/a\"", "n: malformed id \"G a\""]
+        );
+        assert_eq!(list.records[0].check.group(), "g");
+        assert_eq!(slug("0.100 m × 0.100 m plate"), "0.100_m_0.100_m_plate");
+        assert_eq!(
+            slug("DAA1 (exact added-mass matrix)"),
+            "daa1_exact_added_mass_matrix"
+        );
+        assert_eq!(list.records[2].check.kind, Kind::Verification);
     }
 }

@@ -2,7 +2,7 @@
 //! scored against the paper's own printed numbers, and a gate that fails when the evidence stops
 //! supporting the reading the model uses.
 
-use super::compare::{Check, CheckList, Relation, Tolerance};
+use super::compare::{Check, CheckList, Kind, Relation, Tolerance};
 
 /// One evaluated alternative reading of an ambiguous passage.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,20 +47,24 @@ impl Interpretation {
 
     /// The check that gates the model on this interpretation: the gated reading's error must be
     /// the smallest of all readings (the evidence must support the library default).
-    pub fn gate(&self, checks: &mut CheckList, name: &str) {
-        checks.add(Check {
-            name: name.into(),
-            source: format!("RMS relative error over {}", self.evidence),
-            computed: self.readings[self.gated].rms_rel_error,
-            reference: self.readings[self.supported()].rms_rel_error,
-            unit: "1".into(),
-            relation: Relation::AtMost,
-            tolerance: Tolerance::absolute(
-                0.0,
-                "the gated reading must have the smallest error of all readings",
-            ),
-            ..Check::default()
-        });
+    pub fn gate(&self, checks: &mut CheckList, id: &str, name: &str) {
+        checks.add(
+            Kind::Reproduction,
+            format!("interpretation/{id}"),
+            Check {
+                name: name.into(),
+                source: format!("RMS relative error over {}", self.evidence),
+                computed: self.readings[self.gated].rms_rel_error,
+                reference: self.readings[self.supported()].rms_rel_error,
+                unit: "1".into(),
+                relation: Relation::AtMost,
+                tolerance: Tolerance::absolute(
+                    0.0,
+                    "the gated reading must have the smallest error of all readings",
+                ),
+                ..Check::default()
+            },
+        );
     }
 }
 

@@ -3,7 +3,7 @@
 //! parting threshold is bracketed and its spread enters the tolerance.
 
 use super::claims::Claim;
-use super::compare::{Check, CheckList, Expected, Tolerance};
+use super::compare::{Check, CheckList, Expected, Kind, Tolerance};
 use super::curves::{Curve, parting_time};
 use super::prose::ProseValue;
 use crate::numfmt::sig;
@@ -28,6 +28,7 @@ pub fn parting_times(daa1: &Curve, other: &Curve, scale: f64) -> Vec<Option<f64>
 #[allow(clippy::too_many_arguments)]
 pub fn parting_check(
     checks: &mut CheckList,
+    id: &str,
     name: &str,
     daa1: &Curve,
     early: &Curve,
@@ -44,7 +45,7 @@ pub fn parting_check(
         .collect();
     let spread = (times[2] - times[0]).abs() / 2.0;
     let wording = stated.tolerance(stated_to_s);
-    checks.add(Check {
+    checks.add(Kind::Reproduction, id, Check {
         name: name.into(),
         source: format!(
             "{} (parting at 5 % of the DAA1 peak; 2 % / 10 % give {} s / {} s)",

@@ -2,7 +2,7 @@
 //! each slot whose CSV is present in `reference/digitized/` runs its checks against our curve
 //! (±15 %, the paper's validity claim, plus the digitization), with no code change.
 
-use super::compare::{Check, CheckList, Relation, Tolerance};
+use super::compare::{Check, CheckList, Kind, Relation, Tolerance};
 use super::curves::{Curve, metrics};
 use super::digitized::{DIGITIZATION_PX, DigitizedCurve, load_digitized};
 use super::output::Table;
@@ -99,28 +99,36 @@ pub fn figure_slot_checks(
         let reason = format!(
             "±15 % (paper's validity claim, Sec. 6) plus ±{DIGITIZATION_PX} px digitization"
         );
-        checks.add(Check {
-            name: format!("{} {} peak value", slot.figure, slot.curve),
-            source: source.clone(),
-            computed: peak_ours,
-            reference: peak_ref,
-            unit: "SI".into(),
-            tolerance: Tolerance::new(
-                DIGITIZATION_PX * d.y_pixel_si,
-                LSDYNA_REL_TOL,
-                reason.clone(),
-            ),
-            ..Check::default()
-        });
-        checks.add(Check {
-            name: format!("{} {} peak time", slot.figure, slot.curve),
-            source,
-            computed: t_ours,
-            reference: t_ref,
-            unit: "s".into(),
-            tolerance: Tolerance::new(DIGITIZATION_PX * d.x_pixel_si, LSDYNA_REL_TOL, reason),
-            ..Check::default()
-        });
+        checks.add(
+            Kind::Reproduction,
+            format!("figure/{}/peak_value", slot.stem),
+            Check {
+                name: format!("{} {} peak value", slot.figure, slot.curve),
+                source: source.clone(),
+                computed: peak_ours,
+                reference: peak_ref,
+                unit: "SI".into(),
+                tolerance: Tolerance::new(
+                    DIGITIZATION_PX * d.y_pixel_si,
+                    LSDYNA_REL_TOL,
+                    reason.clone(),
+                ),
+                ..Check::default()
+            },
+        );
+        checks.add(
+            Kind::Reproduction,
+            format!("figure/{}/peak_time", slot.stem),
+            Check {
+                name: format!("{} {} peak time", slot.figure, slot.curve),
+                source,
+                computed: t_ours,
+                reference: t_ref,
+                unit: "s".into(),
+                tolerance: Tolerance::new(DIGITIZATION_PX * d.x_pixel_si, LSDYNA_REL_TOL, reason),
+                ..Check::default()
+            },
+        );
         let m = metrics(&d.curve, ours);
         vec![
             format!("{} at {} s", sig(peak_ref, 4), sig(t_ref, 3)),
@@ -166,7 +174,7 @@ pub fn figure_point_checks(
                 .map(|(x, y)| (ours.at(*x) - y).abs() / (LSDYNA_REL_TOL * y.abs() + dig_y))
                 .collect();
             let worst = ratios.iter().fold(0.0f64, |m, r| m.max(*r));
-            checks.add(Check {
+            checks.add(Kind::Reproduction, format!("figure/{}/points", slot.stem), Check {
                 name: format!("{} {} points", slot.figure, slot.curve),
                 source: format!(
                     "{}, digitized `reference/digitized/{}.csv` (validation), {} points inside our sweep",

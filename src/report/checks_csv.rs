@@ -6,8 +6,10 @@ use crate::harness::CaseOutput;
 use crate::harness::compare::{Expected, Relation};
 use crate::numfmt::sig;
 
-pub const HEADER: [&str; 15] = [
+pub const HEADER: [&str; 17] = [
     "case",
+    "id",
+    "kind",
     "check",
     "source",
     "computed",
@@ -41,6 +43,8 @@ pub fn render(outputs: &[CaseOutput]) -> String {
             };
             w.row(&[
                 c.case.as_str(),
+                &c.id,
+                c.kind.label(),
                 &c.name,
                 &c.source,
                 &sig(c.computed, 10),

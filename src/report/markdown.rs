@@ -5,12 +5,44 @@
 
 use super::table::{cell, markdown};
 use crate::harness::claims::LedgerEntry;
-use crate::harness::compare::{CheckRecord, Expected, Status};
+use crate::harness::compare::{CheckRecord, Expected, Kind, Status};
 use crate::harness::{Block, CaseOutput, Table};
 use crate::numfmt::{percent, sig};
 
 fn count(o: &CaseOutput, s: Status) -> usize {
     o.checks.iter().filter(|r| r.status == s).count()
+}
+
+/// The checks by kind: how many hold the model against the paper's own evidence, how many
+/// verify the numerics, how many go beyond the paper.
+fn by_kind(outputs: &[CaseOutput]) -> Table {
+    let mut t = Table::new(&[
+        "Kind",
+        "Checks",
+        "Pass",
+        "Known discrepancy",
+        "Fail",
+        "Unexpected pass",
+    ]);
+    for kind in Kind::ALL {
+        let of = |s: Option<Status>| {
+            outputs
+                .iter()
+                .flat_map(|o| &o.checks)
+                .filter(|r| r.check.kind == kind && s.is_none_or(|s| r.status == s))
+                .count()
+                .to_string()
+        };
+        t.row(vec![
+            format!("{} (`{}`)", kind.title(), kind.label()),
+            of(None),
+            of(Some(Status::Pass)),
+            of(Some(Status::KnownDiscrepancy)),
+            of(Some(Status::Fail)),
+            of(Some(Status::UnexpectedPass)),
+        ]);
+    }
+    t
 }
 
 fn summary(outputs: &[CaseOutput]) -> Table {
@@ -224,6 +256,8 @@ pub fn render(outputs: &[CaseOutput]) -> String {
     ));
     md.push_str("## Summary\n\n");
     md.push_str(&markdown(&summary(outputs)));
+    md.push_str("\nBy kind (the `kind` column of `checks.csv`; each check also has a stable `id`, its `group/item` key within the case):\n\n");
+    md.push_str(&markdown(&by_kind(outputs)));
     md.push_str("\n**Readings the paper's own numbers support** (each gated; see the case's *Interpretations*):\n\n");
     for o in outputs {
         for i in &o.interpretations {

@@ -190,7 +190,7 @@ fn digitized_sweep_points_are_checked_point_by_point() {
     let check = out
         .checks
         .iter()
-        .find(|r| r.check.name.starts_with("Fig. 8(a)"))
+        .find(|r| r.check.id == "figure/fig8a_lsdyna/points")
         .expect("point check added");
     assert_eq!(check.status, Status::Pass, "{}", check.check.computed);
     let mut csv: String = csv.lines().take(5).map(|l| format!("{l}\n")).collect();
@@ -200,7 +200,7 @@ fn digitized_sweep_points_are_checked_point_by_point() {
     let check = out
         .checks
         .iter()
-        .find(|r| r.check.name.starts_with("Fig. 8(a)"))
+        .find(|r| r.check.id == "figure/fig8a_lsdyna/points")
         .unwrap();
     assert_eq!(check.status, Status::Fail);
 }

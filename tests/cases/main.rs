@@ -8,7 +8,7 @@ mod digitized;
 mod figures;
 
 use support::{assert_case_and_snapshot, run_case};
-use undex_daa::harness::compare::{Expected, Status};
+use undex_daa::harness::compare::{Expected, Kind, Status};
 
 /// A time-domain case: snapshot and checks, and it has its checks and its figure.
 fn time_domain_case(name: &str) {
@@ -79,9 +79,7 @@ fn literature() {
     let exact_fsdt: Vec<_> = out
         .checks
         .iter()
-        .filter(|r| {
-            r.check.name.starts_with("Whitney & Pagano") || r.check.name.starts_with("Hashemi")
-        })
+        .filter(|r| ["whitney_pagano", "hashemi_arsanjani_2005"].contains(&r.check.group()))
         .collect();
     assert_eq!(exact_fsdt.len(), 6 + 2);
     for r in exact_fsdt {
@@ -97,7 +95,7 @@ fn literature() {
     let gaps: Vec<f64> = out
         .checks
         .iter()
-        .filter(|r| r.check.name.starts_with("Reddy & Chao"))
+        .filter(|r| r.check.group() == "reddy_chao")
         .map(|r| (r.check.reference - r.check.computed) / r.check.reference)
         .collect();
     assert_eq!(gaps.len(), 4);
@@ -108,9 +106,12 @@ fn literature() {
     // The classical closed form reproduces every printed thin-plate value (the reference's
     // theory), and FSDT meets Leissa's closed form on the very thin plate: no declared
     // discrepancy may hide a miss there.
-    for r in out.checks.iter().filter(|r| {
-        r.check.name.contains("classical closed form") || r.check.name.starts_with("Leissa")
-    }) {
+    for r in out
+        .checks
+        .iter()
+        .filter(|r| ["nafems_classical", "leissa"].contains(&r.check.group()))
+    {
+        assert_eq!(r.check.kind, Kind::Verification, "{}", r.check.id);
         assert_eq!(r.status, Status::Pass, "{}: {:?}", r.check.name, r.check);
     }
 }
@@ -135,17 +136,37 @@ fn table3() {
 
 #[test]
 fn table3_reproduced_columns_all_pass() {
-    // The reproduction checks (ours vs the paper's analytical columns) carry no declared
+    // Ours against the paper's analytical columns (3 per row), the gated readings, the
+    // added-mass claim of the analytical columns and the Ritz convergence carry no declared
     // discrepancy: a miss here is a model regression. (Validation against LS-DYNA/USA, the
     // printed discrepancy columns and the exact added mass are beyond reproduction.)
     let out = run_case("table3");
-    for r in out.checks.iter().filter(|r| {
-        !r.check.name.contains("LS-DYNA")
-            && !r.check.name.contains("Discrep")
-            && !r.check.name.contains("exact")
-    }) {
+    let reproduced: Vec<_> = out
+        .checks
+        .iter()
+        .filter(|r| {
+            ["analytical", "interpretation", "navier_cost"].contains(&r.check.group())
+                || r.check.id == "claim/added_mass_halves"
+        })
+        .collect();
+    assert_eq!(reproduced.len(), 16 * 3 + 4 + 1 + 1);
+    for r in reproduced {
         assert_eq!(r.status, Status::Pass, "{}: {:?}", r.check.name, r.check);
     }
+    assert!(
+        out.checks
+            .iter()
+            .filter(|r| r.check.group() == "analytical")
+            .all(|r| r.check.kind == Kind::Reproduction)
+    );
+    // Every comparison with the exact added mass is beyond the paper.
+    let exact: Vec<_> = out
+        .checks
+        .iter()
+        .filter(|r| r.check.group().starts_with("exact"))
+        .collect();
+    assert_eq!(exact.len(), 16 * 4 + 2);
+    assert!(exact.iter().all(|r| r.check.kind == Kind::BeyondThePaper));
 }
 
 #[test]
@@ -163,7 +184,7 @@ fn table4_internal_consistency_of_printed_columns_holds() {
     let consistency: Vec<_> = out
         .checks
         .iter()
-        .filter(|r| r.check.name.contains("from printed"))
+        .filter(|r| r.check.group() == "printed")
         .collect();
     assert_eq!(consistency.len(), 18);
     for r in consistency {

@@ -41,6 +41,13 @@ pub fn assert_case_and_snapshot(output: &CaseOutput) {
     insta::with_settings!({snapshot_path => concat!(env!("CARGO_MANIFEST_DIR"), "/golden"), prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!(output.name.clone(), output.golden_summary());
     });
+    let faults = undex_daa::harness::compare::id_faults(&output.checks);
+    assert!(
+        faults.is_empty(),
+        "check ids of `{}` (tests select checks by them):\n{}",
+        output.name,
+        faults.join("\n")
+    );
     let unexpected: Vec<String> = output
         .checks
         .iter()

@@ -6,7 +6,7 @@
 use crate::error::HarnessError;
 use crate::harness::added_mass_study::{TABLE_NOTE, added_mass_study};
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
 use crate::harness::curves::{Curve, high_frequency_rms, history_curve, metrics};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::{parting_check, parting_times};
@@ -268,27 +268,35 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
 
     let f0 = plate.frequency_in_air_hz(Mode { m: 1, n: 1 });
     let t0 = plate.reference_period_t0_s();
-    checks.add(Check {
-        name: "T0 = 1/(4 f0)".into(),
-        source: t0_stated.source(),
-        computed: t0,
-        reference: t0_stated.si(1e-6),
-        unit: "s".into(),
-        tolerance: t0_stated.tolerance(1e-6),
-        ..Check::default()
-    });
-    checks.add(Check {
-        name: "tau/T0".into(),
-        source: ratio_stated.source(),
-        computed: tau / t0,
-        reference: ratio_stated.si(1.0),
-        unit: "1".into(),
-        tolerance: ratio_stated.tolerance(1.0),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        "prose/cfrp_t0",
+        Check {
+            name: "T0 = 1/(4 f0)".into(),
+            source: t0_stated.source(),
+            computed: t0,
+            reference: t0_stated.si(1e-6),
+            unit: "s".into(),
+            tolerance: t0_stated.tolerance(1e-6),
+            ..Check::default()
+        },
+    );
+    checks.add(
+        Kind::Reproduction,
+        "prose/cfrp_tau_over_t0",
+        Check {
+            name: "tau/T0".into(),
+            source: ratio_stated.source(),
+            computed: tau / t0,
+            reference: ratio_stated.si(1.0),
+            unit: "1".into(),
+            tolerance: ratio_stated.tolerance(1.0),
+            ..Check::default()
+        },
+    );
     let (w_orig, t_orig) = original.peak_deflection();
     let (w_impr, t_impr) = improved.peak_deflection();
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "prose/cfrp_peak_deflection_time", Check {
         name: "time of peak central deflection (Greenspon)".into(),
         source: peak_time.source(),
         computed: t_orig,
@@ -321,6 +329,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let show = |t: &Option<f64>| t.map_or("never".into(), |t| format!("{} µs", sig(t * 1e6, 3)));
     parting_check(
         &mut checks,
+        "prose/taylor2d_parting",
         "Taylor 2D deflection parts from DAA1",
         &history_curve(original, |s| s.w_m),
         &history_curve(&r.taylor2d, |s| s.w_m),
@@ -347,17 +356,24 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "Sec. 5.2.2",
         "this model allows negative pressures, recall Fig. 5(b)",
     );
-    checks.add(Check {
-        name: "negative total pressure without cavitation".into(),
-        source: negative.cited(),
-        computed: min_p / p0,
-        reference: 0.0,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "one-sided: the minimum of P_tot/P0 must be below 0"),
-        claim: Some(negative),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        "claim/negative_pressure",
+        Check {
+            name: "negative total pressure without cavitation".into(),
+            source: negative.cited(),
+            computed: min_p / p0,
+            reference: 0.0,
+            unit: "1".into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(
+                0.0,
+                "one-sided: the minimum of P_tot/P0 must be below 0",
+            ),
+            claim: Some(negative),
+            ..Check::default()
+        },
+    );
     let hf_orig = high_frequency_rms(
         &p_orig.window(OSCILLATION_START_S, DURATION_S),
         SMOOTHING_WINDOW_S,
@@ -370,7 +386,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "Sec. 4.1",
         "the small oscillations in the normalized total pressure-time plot disappear",
     );
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "claim/improved_removes_oscillations", Check {
         name: "improved added mass removes the pressure oscillations (high-frequency RMS ratio)"
             .into(),
         source: oscillations.cited_with(
@@ -391,52 +407,64 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "Sec. 4.1",
         "the improvement causes only slight changes to the central deflection results",
     );
-    checks.add(Check {
-        name: "improved added mass changes the peak deflection only slightly".into(),
-        source: slight.cited_with("|w_max,improved − w_max,original|/w_max,original"),
-        computed: ((w_impr - w_orig) / w_orig).abs(),
-        reference: 0.05,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "\"slight\" read as under 5 %"),
-        claim: Some(slight),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        "claim/improved_peak_change",
+        Check {
+            name: "improved added mass changes the peak deflection only slightly".into(),
+            source: slight.cited_with("|w_max,improved − w_max,original|/w_max,original"),
+            computed: ((w_impr - w_orig) / w_orig).abs(),
+            reference: 0.05,
+            unit: "1".into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(0.0, "\"slight\" read as under 5 %"),
+            claim: Some(slight),
+            ..Check::default()
+        },
+    );
     let (w_coarse, _) = r.coarse.peak_deflection();
     let same = Claim::new(
         "Sec. 3.3",
         "The results are more or less the same as those that use (M, N) = (6, 6)",
     );
-    checks.add(Check {
-        name: "(M, N) = (12, 12) more or less the same as (6, 6)".into(),
-        source: same.cited_with("relative difference of the peak central deflection"),
-        computed: ((w_coarse - w_orig) / w_orig).abs(),
-        reference: 0.05,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "\"more or less the same\" read as under 5 %"),
-        claim: Some(same),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        "claim/modes_12_vs_6",
+        Check {
+            name: "(M, N) = (12, 12) more or less the same as (6, 6)".into(),
+            source: same.cited_with("relative difference of the peak central deflection"),
+            computed: ((w_coarse - w_orig) / w_orig).abs(),
+            reference: 0.05,
+            unit: "1".into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(0.0, "\"more or less the same\" read as under 5 %"),
+            claim: Some(same),
+            ..Check::default()
+        },
+    );
     let below = Claim::new(
         "Sec. 3.3",
         "All of the solutions given by Taylor's theory in Fig. 5 are underestimated compared to DAA-based solutions",
     );
-    checks.add(Check {
-        name: "Taylor solutions lie below DAA1 (peak deflection)".into(),
-        source: below.cited_with("larger of the Taylor 1D / 2D peaks"),
-        computed: r
-            .taylor1d
-            .peak_deflection()
-            .0
-            .max(r.taylor2d.peak_deflection().0),
-        reference: w_orig,
-        unit: "m".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "one-sided"),
-        claim: Some(below),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        "claim/taylor_below_daa1",
+        Check {
+            name: "Taylor solutions lie below DAA1 (peak deflection)".into(),
+            source: below.cited_with("larger of the Taylor 1D / 2D peaks"),
+            computed: r
+                .taylor1d
+                .peak_deflection()
+                .0
+                .max(r.taylor2d.peak_deflection().0),
+            reference: w_orig,
+            unit: "m".into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(0.0, "one-sided"),
+            claim: Some(below),
+            ..Check::default()
+        },
+    );
 
     // Beyond the paper: the four added-mass models in the time domain.
     let added_mass = added_mass_study(

@@ -4,7 +4,7 @@
 
 use crate::error::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Kind, Relation, Tolerance};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::slots::{FigureSlot, figure_point_checks, paired, read_digitized_first};
@@ -119,34 +119,46 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         claim: Some(claim),
         ..Check::default()
     };
-    checks.add(one_sided(
-        "two-step underestimates the peak deflection in all cases",
-        "largest ratio two-step / DAA1 of w_max over the sweep",
-        worst_w,
-        1.0,
-        Claim::new("Sec. 5.2.1", &format!("{underestimate} (deflection)")),
-    ));
-    checks.add(one_sided(
-        "two-step underestimates the peak strain energy in all cases",
-        "largest ratio two-step / DAA1 of the peak strain energy over the sweep",
-        worst_u,
-        1.0,
-        Claim::new("Sec. 5.2.1", &format!("{underestimate} (strain energy)")),
-    ));
+    checks.add(
+        Kind::Reproduction,
+        "claim/two_step_below_deflection",
+        one_sided(
+            "two-step underestimates the peak deflection in all cases",
+            "largest ratio two-step / DAA1 of w_max over the sweep",
+            worst_w,
+            1.0,
+            Claim::new("Sec. 5.2.1", &format!("{underestimate} (deflection)")),
+        ),
+    );
+    checks.add(
+        Kind::Reproduction,
+        "claim/two_step_below_strain_energy",
+        one_sided(
+            "two-step underestimates the peak strain energy in all cases",
+            "largest ratio two-step / DAA1 of the peak strain energy over the sweep",
+            worst_u,
+            1.0,
+            Claim::new("Sec. 5.2.1", &format!("{underestimate} (strain energy)")),
+        ),
+    );
     let half = Claim::new(
         "Sec. 5.2.1",
         "the resulting peak deflection is limited to be less than half the plate thickness",
     );
-    checks.add(Check {
-        source: half.cited_with("largest w_max/h of DAA1 over the sweep"),
-        ..one_sided(
-            "peak deflection below half the plate thickness",
-            "",
-            max_ratio,
-            0.5,
-            half,
-        )
-    });
+    checks.add(
+        Kind::Reproduction,
+        "claim/below_half_thickness",
+        Check {
+            source: half.cited_with("largest w_max/h of DAA1 over the sweep"),
+            ..one_sided(
+                "peak deflection below half the plate thickness",
+                "",
+                max_ratio,
+                0.5,
+                half,
+            )
+        },
+    );
     let panels = vec![
         Panel {
             title: "Fig. 9(a) dimensionless peak deflection".into(),

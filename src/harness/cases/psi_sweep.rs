@@ -6,7 +6,7 @@
 
 use crate::error::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
@@ -72,7 +72,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let f0 = plate.frequency_in_air_hz(fundamental);
     let f0_rounding =
         lamina_rounding_hz(&plate, &water, fundamental, &paper.cfrp_lamina_half_units)[0];
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "prose/thick_cfrp_f0", Check {
         name: "f0 of the thick CFRP plate".into(),
         source: f0_stated.source(),
         computed: f0,
@@ -99,18 +99,22 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         lower.printed.as_printed()
     );
     for (psi, stated) in [(PSI_UPPER, &upper), (PSI_LOWER, &lower)] {
-        checks.add(Check {
-            name: format!("tau/T0 at psi = {psi}"),
-            source: stated.source(),
-            computed: tau_at(psi) / t0,
-            reference: stated.printed.value,
-            unit: "1".into(),
-            tolerance: stated.tolerance(1.0),
-            expected: Expected::KnownDiscrepancy {
-                cause: bound_cause.clone(),
+        checks.add(
+            Kind::Reproduction,
+            format!("prose/tau_over_t0/psi_{psi}"),
+            Check {
+                name: format!("tau/T0 at psi = {psi}"),
+                source: stated.source(),
+                computed: tau_at(psi) / t0,
+                reference: stated.printed.value,
+                unit: "1".into(),
+                tolerance: stated.tolerance(1.0),
+                expected: Expected::KnownDiscrepancy {
+                    cause: bound_cause.clone(),
+                },
+                ..Check::default()
             },
-            ..Check::default()
-        });
+        );
     }
 
     let mut sweep = Table::new(&[
@@ -155,7 +159,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             sig(w_two / w_daa1, 3),
         ]);
         if psi >= PSI_UPPER {
-            checks.add(Check {
+            checks.add(Kind::Reproduction, format!("claim/two_step_below_daa1/case_{case}"), Check {
                 name: format!("case {case}: two-step below DAA1 (psi = {})", sig(psi, 3)),
                 source: "Sec. 5.2.2: \"all the results of analytical (two-step) approach are underestimated in that region\" (τ/T0 ≥ 2.1, ψ ≥ 33); ŵ two-step against ŵ DAA1".into(),
                 computed: w_two,

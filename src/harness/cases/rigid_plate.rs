@@ -9,7 +9,7 @@
 
 use crate::error::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
 use crate::harness::curves::{Curve, history_curve, metrics_table};
 use crate::harness::figure::{Figure, Panel, history_series};
 use crate::harness::parting::{parting_check, parting_times};
@@ -191,7 +191,11 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
 
     // Interpretation of the spring, decided by the cut-off time.
     let interpretation = spring_interpretation(&cutoff)?;
-    interpretation.gate(&mut checks, "spring reading gated is the best supported");
+    interpretation.gate(
+        &mut checks,
+        "spring_reading",
+        "spring reading gated is the best supported",
+    );
 
     let k = paper::rigid_plate_spring_readings()[0].1;
     let sys = paper::rigid_plate_system(k);
@@ -204,7 +208,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let taylor = run_scheme(&taylor_sys, Scheme::Exact, false)?;
 
     let t_cut = nsfd_cav.first_cavitation_s.unwrap_or(f64::NAN);
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "prose/cavitation_cutoff_time", Check {
         name: "DAA1 cavitation cut-off time".into(),
         source: cutoff.source(),
         computed: t_cut,
@@ -219,7 +223,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     });
     let tau = wave.decay_time_s();
     let psi = paper::RIGID_PLATE_WATER.fsi_parameter(tau, ms);
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "prose/taylor_cavitation_time", Check {
         name: "Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)".into(),
         source: taylor_time.source(),
         computed: cavitation_time_s(tau, psi),
@@ -237,6 +241,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let taylor_v = history_curve(&taylor, |s| s.v_m_per_s);
     parting_check(
         &mut checks,
+        "prose/taylor_velocity_parting",
         "Taylor velocity parts from DAA1",
         &daa1_v,
         &taylor_v,
@@ -268,7 +273,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         .windows(2)
         .map(|p| p[1].t_s - p[0].t_s)
         .fold(0.0, f64::max);
-    checks.add(Check {
+    checks.add(Kind::Verification, "step_rule", Check {
         name: "time step within the paper's rule pi/(200 omega)".into(),
         source: "Sec. 2.1: \"the step size required ... is estimated as Δt ≤ π/(200ω)\"; computed: the largest spacing of the NSFD run's every-step samples".into(),
         computed: step_taken,
@@ -280,7 +285,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     });
     let (w_nsfd, _) = nsfd.peak_deflection();
     let (w_exact, t_exact) = exact.peak_deflection();
-    checks.add(Check {
+    checks.add(Kind::Verification, "nsfd_vs_exact", Check {
         name: "NSFD peak deflection equals the exact solution at the paper's step".into(),
         source: "Sec. 1: \"The use of NSFD scheme ensures the exactness of the solutions\"; reference: exact exponential integrator (exact solution)".into(),
         computed: w_nsfd,
@@ -301,7 +306,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let ratio = prose.get("rigid_added_mass_ratio")?;
     let side = paper::RIGID_PLATE_SIDE_M;
     let piston = piston_added_mass_kg_per_m2(&paper::RIGID_PLATE_WATER, side, side) / ms;
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, "added_mass/exact_piston", Check {
         name: "LS-DYNA/USA added mass Mf/ms vs the exact baffled square piston".into(),
         source: format!(
             "{}; computed: the exact incompressible added mass of a rigid {side} m square piston in an infinite rigid baffle, 0.473201·ρw·a/ms (closed form)",

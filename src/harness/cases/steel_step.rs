@@ -6,7 +6,7 @@
 use crate::error::HarnessError;
 use crate::harness::added_mass_study::{TABLE_NOTE, added_mass_study};
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
 use crate::harness::curves::{Curve, history_curve, metrics, metrics_table};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::parting_check;
@@ -69,7 +69,11 @@ fn run_scheme(system: &ModalSystem, scheme: Scheme) -> Result<History, HarnessEr
 struct ModeStudy {
     runs: Vec<(u32, History)>,
     table: Table,
-    worst_change: f64,
+    /// The mode count below the finest whose peak deflection is farthest from the finest's, and
+    /// that peak [m].
+    farthest_peak: (u32, f64),
+    /// The finest mode count's peak deflection [m].
+    finest_peak_m: f64,
     worst_sprague_geers: f64,
 }
 
@@ -93,7 +97,7 @@ fn mode_study(plate: &Plate, p0: f64) -> Result<ModeStudy, HarnessError> {
         "Ps(0)/P0 at centre",
         &format!("Sprague–Geers C of w(t) vs M = {}", finest.0),
     ]);
-    let (mut worst_change, mut worst_sprague_geers) = (0.0f64, 0.0f64);
+    let (mut farthest_peak, mut worst_sprague_geers) = ((finest.0, w_fine), 0.0f64);
     for (m, h) in &runs {
         let (w, _) = h.peak_deflection();
         let change = (w - w_fine) / w_fine;
@@ -103,7 +107,9 @@ fn mode_study(plate: &Plate, p0: f64) -> Result<ModeStudy, HarnessError> {
         )
         .sg_comprehensive;
         if *m < finest.0 {
-            worst_change = worst_change.max(change.abs());
+            if (w - w_fine).abs() > (farthest_peak.1 - w_fine).abs() {
+                farthest_peak = (*m, w);
+            }
             worst_sprague_geers = worst_sprague_geers.max(c);
         }
         table.row(vec![
@@ -118,7 +124,8 @@ fn mode_study(plate: &Plate, p0: f64) -> Result<ModeStudy, HarnessError> {
     Ok(ModeStudy {
         runs,
         table,
-        worst_change,
+        farthest_peak,
+        finest_peak_m: w_fine,
         worst_sprague_geers,
     })
 }
@@ -268,21 +275,26 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
 
     let (w_nsfd, t_nsfd) = daa1.peak_deflection();
     let (w_exact, t_exact) = exact.peak_deflection();
-    checks.add(Check {
-        name: "NSFD peak central deflection within 1 % of the exact solution".into(),
-        source: "exact exponential integrator at the same step (exact solution)".into(),
-        computed: w_nsfd,
-        reference: w_exact,
-        unit: "m".into(),
-        tolerance: Tolerance::relative(
-            0.01,
-            "engineering accuracy of a pre-design tool; NSFD is first order (error ∝ Δt)",
-        ),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Verification,
+        "nsfd_vs_exact",
+        Check {
+            name: "NSFD peak central deflection within 1 % of the exact solution".into(),
+            source: "exact exponential integrator at the same step (exact solution)".into(),
+            computed: w_nsfd,
+            reference: w_exact,
+            unit: "m".into(),
+            tolerance: Tolerance::relative(
+                0.01,
+                "engineering accuracy of a pre-design tool; NSFD is first order (error ∝ Δt)",
+            ),
+            ..Check::default()
+        },
+    );
     let daa1_w = history_curve(&daa1, |s| s.w_m);
     parting_check(
         &mut checks,
+        "prose/taylor1d_parting",
         "Taylor 1D deflection parts from DAA1",
         &daa1_w,
         &history_curve(&taylor1d, |s| s.w_m),
@@ -296,6 +308,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     );
     parting_check(
         &mut checks,
+        "prose/taylor2d_parting",
         "Taylor 2D deflection parts from DAA1",
         &daa1_w,
         &history_curve(&taylor2d, |s| s.w_m),
@@ -312,13 +325,13 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let study = mode_study(&plate, p0)?;
     let runs = &study.runs;
     let ps0 = |k: usize| (runs[k].1.samples[0].p_scattered_pa / p0 - 1.0).abs();
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "claim/modes_peak", Check {
         name: "peak central deflection almost identical for M = 3, 6, 12 vs 30".into(),
-        source: "Sec. 4.3: \"using different number of modal terms does not change the results a lot. In fact, the central deflections are almost identical\"".into(),
-        computed: study.worst_change,
-        reference: 0.0,
-        unit: "1".into(),
-        tolerance: Tolerance::absolute(0.01, "\"almost identical\" read as within 1 % in peak central deflection"),
+        source: format!("Sec. 4.3: \"using different number of modal terms does not change the results a lot. In fact, the central deflections are almost identical\"; computed: the peak central deflection at M = {}, the farthest of M = 3, 6, 12 from M = 30 (the reference)", study.farthest_peak.0),
+        computed: study.farthest_peak.1,
+        reference: study.finest_peak_m,
+        unit: "m".into(),
+        tolerance: Tolerance::relative(0.01, "\"almost identical\" read as within 1 % in peak central deflection"),
         claim: Some(Claim::new("Sec. 4.3", "the central deflections are almost identical")),
         ..Check::default()
     });
@@ -326,20 +339,21 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "Sec. 4.3",
         "the overall behavior in the longer time converges regardless of the number of modes (M, N ≥ 3)",
     );
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "claim/modes_history", Check {
         name: "deflection history converges for M >= 3 (Sprague-Geers C vs M = 30)".into(),
         source: converges.cited(),
         computed: study.worst_sprague_geers,
-        reference: 0.0,
+        reference: 0.05,
         unit: "1".into(),
+        relation: Relation::AtMost,
         tolerance: Tolerance::absolute(
-            0.05,
-            "Sprague–Geers comprehensive error ≤ 0.05, a close match of two histories",
+            0.0,
+            "a bound: Sprague–Geers comprehensive error ≤ 0.05 (the largest of M = 3, 6, 12 against M = 30), a close match of two histories",
         ),
         claim: Some(converges),
         ..Check::default()
     });
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "claim/ps0_many_modes", Check {
         name: "Ps(0) = P0 at the centre is approached only with many modes".into(),
         source: "Sec. 4.3: \"The Fourier series decomposition of Ps ... could satisfy such a condition only after taking into account several modes, for instance, M = N = 30\"; |Ps(0)/P0 − 1| at M = 30 against M = 3".into(),
         computed: ps0(runs.len() - 1),

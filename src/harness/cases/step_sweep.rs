@@ -5,7 +5,7 @@
 
 use crate::error::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Kind, Relation, Tolerance, slug};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
@@ -122,15 +122,25 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             .iter()
             .map(|s| ((s - mean) / mean).abs())
             .fold(0.0, f64::max);
-        // Rounding noise (~1e-15) is reported as 0 so the golden summary does not track it.
+        // Rounding noise (~1e-15) is shown as 0 in the table.
         let spread = if spread < 1e-12 { 0.0 } else { spread };
-        checks.add(Check {
+        // Linearity: (w_max/h)/P0 at the lowest pressure (the reference) against the value of
+        // the sweep farthest from it (at the pressure `farthest_pa`).
+        let lowest = per_pa[0];
+        let (farthest_pa, farthest) = p
+            .pressures_pa
+            .iter()
+            .zip(&per_pa)
+            .map(|(&p0, &s)| (p0, s))
+            .max_by(|a, b| (a.1 - lowest).abs().total_cmp(&(b.1 - lowest).abs()))
+            .unwrap_or((f64::NAN, f64::NAN));
+        checks.add(Kind::Reproduction, format!("claim/linear_in_p0/{}", slug(p.label)), Check {
             name: format!("{} plate: w_max/h linear in P0", p.label),
-            source: "Sec. 5.1: \"the analytical (DAA1) results are linearly proportional to the peak pressures\"; largest relative deviation of (w_max/h)/P0 from its mean over the sweep".into(),
-            computed: spread,
-            reference: 0.0,
-            unit: "1".into(),
-            tolerance: Tolerance::absolute(1e-9, "exact proportionality up to rounding (the model is linear; this guards against a non-linear change such as a cavitation clamp)"),
+            source: format!("Sec. 5.1: \"the analytical (DAA1) results are linearly proportional to the peak pressures\"; (w_max/h)/P0 at P0 = {} MPa, the farthest of the sweep from the value at its lowest P0 = {} MPa (the reference)", sig(farthest_pa / 1e6, 4), sig(p.pressures_pa[0] / 1e6, 4)),
+            computed: farthest,
+            reference: lowest,
+            unit: "1/Pa".into(),
+            tolerance: Tolerance::relative(1e-9, "exact proportionality up to rounding (the model is linear; this guards against a non-linear change such as a cavitation clamp)"),
             claim: Some(Claim::new(
                 "Sec. 5.1",
                 &format!("the analytical (DAA1) results are linearly proportional to the peak pressures ({} plate)", p.label),
@@ -176,17 +186,21 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "Sec. 5.1",
         "The thick plate (small a/h ratio) appears to withstand linearly much higher pressures accompanied by lower w_max/h results",
     );
-    checks.add(Check {
-        name: "thick plate deflects less per unit pressure than the thin plate".into(),
-        source: stiffer.cited_with("(w_max/h)/P0 thick against thin"),
-        computed: slopes[1],
-        reference: slopes[0],
-        unit: "1/Pa".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "one-sided claim"),
-        claim: Some(stiffer),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        "claim/thick_deflects_less",
+        Check {
+            name: "thick plate deflects less per unit pressure than the thin plate".into(),
+            source: stiffer.cited_with("(w_max/h)/P0 thick against thin"),
+            computed: slopes[1],
+            reference: slopes[0],
+            unit: "1/Pa".into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(0.0, "one-sided claim"),
+            claim: Some(stiffer),
+            ..Check::default()
+        },
+    );
     Ok(CaseOutput {
         name: NAME.into(),
         title: TITLE.into(),

@@ -6,7 +6,7 @@
 //! from the unprinted similitude constants.
 
 use crate::error::HarnessError;
-use crate::harness::compare::{Check, CheckList, Expected, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Tolerance};
 use crate::harness::{Block, CaseOutput, Interpretation, ReadingScore, Section, Table};
 use crate::model::fluid::Fluid;
 use crate::model::readings::CfrpStacking;
@@ -199,39 +199,47 @@ fn consistency_checks(checks: &mut CheckList, row: &Row, ms: f64) {
     let tau_s = row.tau_ms.value * 1e-3;
     let psi = Fluid::SEA_WATER.fsi_parameter(tau_s, ms);
     let psi_bound = psi * row.tau_ms.half_unit / row.tau_ms.value;
-    checks.add(Check {
-        name: format!("case {} psi from printed tau", row.case),
-        source: format!(
-            "Table 4, case {}, columns \"tau_ms\" and \"psi\"; ψ = ρw·cw·τ/ms (Sec. 5.2.2)",
-            row.case
-        ),
-        computed: psi,
-        reference: row.psi.value,
-        unit: "1".into(),
-        tolerance: Tolerance::absolute(
-            psi_bound + row.psi.half_unit,
-            "rounding of the printed τ propagated, plus the printed ψ rounding",
-        ),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        format!("printed/case_{}/psi", row.case),
+        Check {
+            name: format!("case {} psi from printed tau", row.case),
+            source: format!(
+                "Table 4, case {}, columns \"tau_ms\" and \"psi\"; ψ = ρw·cw·τ/ms (Sec. 5.2.2)",
+                row.case
+            ),
+            computed: psi,
+            reference: row.psi.value,
+            unit: "1".into(),
+            tolerance: Tolerance::absolute(
+                psi_bound + row.psi.half_unit,
+                "rounding of the printed τ propagated, plus the printed ψ rounding",
+            ),
+            ..Check::default()
+        },
+    );
     let i0 = row.p0_mpa.value * 1e6 * tau_s;
     let i0_bound =
         i0 * (row.p0_mpa.half_unit / row.p0_mpa.value + row.tau_ms.half_unit / row.tau_ms.value);
-    checks.add(Check {
-        name: format!("case {} I0 from printed P0 and tau", row.case),
-        source: format!(
-            "Table 4, case {}, columns \"p0_mpa\", \"tau_ms\", \"i0_ns_per_m2\"; I0 = P0·τ",
-            row.case
-        ),
-        computed: i0,
-        reference: row.i0.value,
-        unit: "N·s/m²".into(),
-        tolerance: Tolerance::absolute(
-            i0_bound + row.i0.half_unit,
-            "rounding of the printed P0 and τ propagated, plus the printed I0 rounding",
-        ),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        format!("printed/case_{}/i0", row.case),
+        Check {
+            name: format!("case {} I0 from printed P0 and tau", row.case),
+            source: format!(
+                "Table 4, case {}, columns \"p0_mpa\", \"tau_ms\", \"i0_ns_per_m2\"; I0 = P0·τ",
+                row.case
+            ),
+            computed: i0,
+            reference: row.i0.value,
+            unit: "N·s/m²".into(),
+            tolerance: Tolerance::absolute(
+                i0_bound + row.i0.half_unit,
+                "rounding of the printed P0 and τ propagated, plus the printed I0 rounding",
+            ),
+            ..Check::default()
+        },
+    );
     let it = transferred_impulse_pa_s(row.i0.value, row.psi.value);
     let dpsi = row.psi.half_unit;
     let it_bound = it * row.i0.half_unit / row.i0.value
@@ -239,21 +247,25 @@ fn consistency_checks(checks: &mut CheckList, row: &Row, ms: f64) {
             - transferred_impulse_pa_s(row.i0.value, row.psi.value + dpsi))
         .abs()
             / 2.0;
-    checks.add(Check {
-        name: format!("case {} It from printed I0 and psi, Eq. (29)", row.case),
-        source: format!(
-            "Table 4, case {}, columns \"i0_ns_per_m2\", \"psi\", \"it_ns_per_m2\"; Eq. (29)",
-            row.case
-        ),
-        computed: it,
-        reference: row.it.value,
-        unit: "N·s/m²".into(),
-        tolerance: Tolerance::absolute(
-            it_bound + row.it.half_unit,
-            "rounding of the printed I0 and ψ propagated, plus the printed It rounding",
-        ),
-        ..Check::default()
-    });
+    checks.add(
+        Kind::Reproduction,
+        format!("printed/case_{}/it", row.case),
+        Check {
+            name: format!("case {} It from printed I0 and psi, Eq. (29)", row.case),
+            source: format!(
+                "Table 4, case {}, columns \"i0_ns_per_m2\", \"psi\", \"it_ns_per_m2\"; Eq. (29)",
+                row.case
+            ),
+            computed: it,
+            reference: row.it.value,
+            unit: "N·s/m²".into(),
+            tolerance: Tolerance::absolute(
+                it_bound + row.it.half_unit,
+                "rounding of the printed I0 and ψ propagated, plus the printed It rounding",
+            ),
+            ..Check::default()
+        },
+    );
 }
 
 /// The constants the printed columns imply (diagnostic).
@@ -297,7 +309,11 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let mut checks = CheckList::new(NAME);
 
     let interpretation = similitude_interpretation(&rows, ms);
-    interpretation.gate(&mut checks, "similitude set gated is the best supported");
+    interpretation.gate(
+        &mut checks,
+        "similitude_set",
+        "similitude set gated is the best supported",
+    );
 
     let k = SimilitudeConstants::REID_1996;
     let derived: Vec<[f64; 6]> = rows.iter().map(|r| derive(r, &k, ms)).collect();
@@ -330,7 +346,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ("It", "it_ns_per_m2", row.it, "N·s/m²"),
         ];
         for (j, (what, column, printed, unit)) in columns.into_iter().enumerate() {
-            checks.add(Check {
+            checks.add(Kind::Reproduction, format!("similitude/case_{}/{column}", row.case), Check {
                 name: format!("case {} {what} from C and R", row.case),
                 source: format!(
                     "Table 4, case {}, column \"{column}\"; C, R from the same row; {}",

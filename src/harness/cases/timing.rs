@@ -8,7 +8,7 @@
 use crate::error::HarnessError;
 use crate::harness::CaseOutput;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
 use crate::model::daa1::ModalSystem;
 use crate::numfmt::sig;
 use crate::paper::{self, Paper};
@@ -61,7 +61,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "Sec. 2.1",
         "Unlike the well-known Runge-Kutta scheme, the present scheme does not require additional function evaluations",
     );
-    checks.add(Check {
+    checks.add(Kind::Verification, "rhs_evaluations", Check {
         name: "NSFD needs no right-hand-side evaluation per step; RK4 needs 4".into(),
         source: no_extra
             .cited_with("evaluations per mode and step, counted on each scheme's per-mode update, NSFD minus RK4"),
@@ -84,7 +84,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     // The exact integrator's error is rounding (~3e-13 with e^{MΔt} on the balanced matrix);
     // it is recorded as its 1e-11 bound so the golden summary does not track rounding noise.
     let e_exact = error_against_exact(&sys, &eig, &mut exact, Scheme::Exact, 0.5e-3)?.max(1e-11);
-    checks.add(Check {
+    checks.add(Kind::Verification, "exact_more_accurate", Check {
         name: "at the paper's step the exact integrator is more accurate than NSFD".into(),
         source: "thick CFRP, 144 modes, Δt = 0.1 µs, 0.5 ms; max relative error of the centre deflection against the eigen-decomposition solution (exact solution): exact (rounding, recorded as its bound 1e-11) against NSFD".into(),
         computed: e_exact,
@@ -110,7 +110,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let limit = stability::check(Scheme::Rk4, &sys, paper::TIME_STEP_S)
         .err()
         .map_or(paper::TIME_STEP_S, |u| u.largest_stable_step_s);
-    checks.add(Check {
+    checks.add(Kind::Verification, "rk4_stable", Check {
         name: "RK4 at the paper's step is stable (spectral radius of one step)".into(),
         source: "Sec. 3.3 step Δt = 0.1 µs with RK4 (the paper compares RK4 with NSFD, Sec. 2.1); the largest spectral radius over the 144 modes of RK4's one-step map R(ΔtA) (src/schemes/stability.rs)".into(),
         computed: rho_rk4,
@@ -137,7 +137,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         Stepper::operations_per_mode_step(Scheme::Nsfd),
         Stepper::operations_per_mode_step(Scheme::Rk4),
     );
-    checks.add(Check {
+    checks.add(Kind::Verification, "nsfd_fewer_operations", Check {
         name: "an NSFD step takes fewer operations than an RK4 step (ratio)".into(),
         source: format!(
             "Sec. 2.1: \"the present scheme does not require additional function evaluations, thus saving more computation time\"; floating-point operations per mode and step counted on each scheme's per-mode update (src/schemes/real.rs): NSFD {ops_nsfd}, RK4 {ops_rk4}, exact {}; wall-clock timings in TIMING.md",

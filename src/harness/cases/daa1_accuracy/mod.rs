@@ -17,7 +17,7 @@
 //! each baffled, on the modal retarded kernels (`plates.rs`).
 
 use crate::error::HarnessError;
-use crate::harness::compare::{Check, CheckList, Expected, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Tolerance, slug};
 use crate::harness::curves::{Curve, metrics_table};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::output::Table;
@@ -109,7 +109,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let rho_c = fluid.impedance_pa_s_per_m();
 
     // The two limits DAA1 is built on, in the exact kernel itself.
-    checks.add(Check {
+    checks.add(Kind::Verification, "rigid/early_kernel", Check {
         name: "early time: the exact radiation kernel starts at ρw·cw, DAA1's plane-wave limit".into(),
         source: "exact solution: h(0) of the retarded Rayleigh integral averaged over the plate (src/model/retarded.rs) against ρw·cw; Eq. (5) at high frequency".into(),
         computed: kernel_pa_s_per_m(&fluid, a, a, 0.0),
@@ -148,7 +148,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             .map(|(label, h)| (label.to_string(), curve(h).peak())),
     );
     let (w_daa1, _) = curve(&baffled_exact_mf).peak();
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, "rigid/daa1_peak", Check {
         name: "DAA1 baffled with the exact added mass: peak deflection against exact acoustics".into(),
         source: "exact solution: the retarded Rayleigh integral of the baffled rigid plate (src/model/retarded.rs, Δt = 0.1 µs, second order); DAA1 with the exact integrator".into(),
         computed: w_daa1,
@@ -170,7 +170,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let w_exact_late = exact_late.last().map_or(f64::NAN, |s| s.w_m);
     let w_daa1_late = daa1_late.samples.last().map_or(f64::NAN, |s| s.w_m);
     for (label, w) in [("exact acoustics", w_exact_late), ("DAA1", w_daa1_late)] {
-        checks.add(Check {
+        checks.add(Kind::Verification, format!("rigid/static/{}", slug(label)), Check {
             name: format!("late time: {label} reaches the static deflection 2P0/K under a step load"),
             source: format!("exact solution: static equilibrium of the baffled plate, 2P0/K, at t = {LATE_S} s"),
             computed: w,
@@ -384,7 +384,7 @@ fn cavitation_comparison(
             ),
         ]);
     }
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, "rigid/cavitation_cutoff", Check {
         name: "with cavitation: DAA1 baffled (exact added mass), time of the first cut-off against exact acoustics".into(),
         source: "exact solution: the retarded Rayleigh integral of the baffled rigid plate with the total pressure limited at zero (src/model/retarded.rs); DAA1 with the same limit (Sec. 3.1)".into(),
         computed: daa1_cut,

@@ -6,7 +6,7 @@
 //! differs.
 
 use crate::error::HarnessError;
-use crate::harness::compare::{Check, CheckList, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Kind, Tolerance, slug};
 use crate::harness::curves::{Curve, metrics_table};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::output::Table;
@@ -141,7 +141,7 @@ pub fn plate_section(
     );
     let coupled = &histories[3].1;
     let (w_coupled, _) = coupled.peak_deflection();
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, format!("{}/daa1_peak", slug(short)), Check {
         name: format!("{short}: DAA1 baffled with the exact added-mass matrix, peak deflection against exact acoustics"),
         source: format!("exact solution: the modal retarded kernels of the baffled plate ({n} modes, Δt = {} µs, second order; src/model/retarded_plate.rs); DAA1 on the same modes with the exact integrator", sig(dt_s * 1e6, 2)),
         computed: w_coupled,
@@ -187,7 +187,7 @@ pub fn plate_section(
         ("exact acoustics", exact_late),
         ("DAA1 (exact added-mass matrix)", daa1_late),
     ] {
-        checks.add(Check {
+        checks.add(Kind::Verification, format!("{}/static/{}", slug(short), slug(label)), Check {
             name: format!("{short}: late time, {label} reaches the static deflection under a step load"),
             source: format!("exact solution: static equilibrium of the same {n} modes under the blocked pressure 2P0, Σ φ_i·2c_i·P0/K_i, at t = {LATE_S} s"),
             computed: w,
@@ -332,32 +332,40 @@ fn kernel_limit_checks(
     let rho_c = fluid.impedance_pa_s_per_m();
     let n = kernels.modes().len();
     let h0 = kernels.kernel_pa_s_per_m(fluid, 0.0);
+    // The entry farthest from ρw·cw·δ_ij: (i, j, 𝓗_ij(0), ρw·cw·δ_ij).
     let early = (0..n * n)
         .map(|k| {
             let identity = if k / n == k % n { rho_c } else { 0.0 };
-            (h0[k] - identity).abs() / rho_c
+            (k / n, k % n, h0[k], identity)
         })
-        .fold(0.0, f64::max);
-    checks.add(Check {
+        .max_by(|a, b| (a.2 - a.3).abs().total_cmp(&(b.2 - b.3).abs()))
+        .unwrap_or((0, 0, f64::NAN, rho_c));
+    checks.add(Kind::Verification, format!("kernels/{}/early", slug(plate)), Check {
         name: format!("{plate}: early time, the modal kernels start at ρw·cw·I"),
-        source: format!("exact solution: 𝓗_ij(0) of the modal retarded kernels ({n} modes, src/model/retarded_plate.rs) against ρw·cw·δ_ij (orthogonal modes, plane-wave radiation); Eq. (5) at high frequency"),
-        computed: early,
-        reference: 0.0,
-        unit: "–".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(1e-12, "closed-form correlations on an angular Gauss rule: rounding"),
+        source: format!("exact solution: 𝓗_ij(0) of the modal retarded kernels ({n} modes, src/model/retarded_plate.rs) against ρw·cw·δ_ij (orthogonal modes, plane-wave radiation), at the entry farthest from it, (i, j) = ({}, {}); Eq. (5) at high frequency", early.0 + 1, early.1 + 1),
+        computed: early.2,
+        reference: early.3,
+        unit: "Pa·s/m".into(),
+        tolerance: Tolerance::absolute(1e-12 * rho_c, "closed-form correlations on an angular Gauss rule: rounding, 1e-12 of ρw·cw"),
         ..Check::default()
     });
     let by_distance = modal_added_mass_by_distance(fluid, kernels, 1.0);
-    let late = (&by_distance - &grid.areal_kg_per_m2).amax() / grid.diagonal(0);
-    checks.add(Check {
+    let grid_matrix = &grid.areal_kg_per_m2;
+    // The entry farthest from the grid's matrix: (i, j).
+    let (i, j) = (0..n * n)
+        .map(|k| (k / n, k % n))
+        .max_by(|a, b| {
+            let gap = |(i, j): (usize, usize)| (by_distance[(i, j)] - grid_matrix[(i, j)]).abs();
+            gap(*a).total_cmp(&gap(*b))
+        })
+        .unwrap_or((0, 0));
+    checks.add(Kind::Verification, format!("kernels/{}/late", slug(plate)), Check {
         name: format!("{plate}: late time, the modal kernels integrate to the modal added-mass matrix"),
-        source: format!("exact solution: ∫𝓗_ij dτ by Gauss–Legendre in (r, θ) against 𝓜_ij of the Rayleigh integral on its grid (src/model/rayleigh.rs; grid estimate {}), largest difference over 𝓜_11; Eq. (5) at low frequency", sig(grid.estimated_rel_error, 2)),
-        computed: late,
-        reference: 0.0,
-        unit: "–".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(ADDED_MASS_AGREEMENT, "the accuracy asserted for the grid's matrix (tests/model/added_mass.rs)"),
+        source: format!("exact solution: ∫𝓗_ij dτ by Gauss–Legendre in (r, θ) against 𝓜_ij of the Rayleigh integral on its grid (src/model/rayleigh.rs; grid estimate {}), at the entry of the largest difference, (i, j) = ({}, {}); Eq. (5) at low frequency", sig(grid.estimated_rel_error, 2), i + 1, j + 1),
+        computed: by_distance[(i, j)],
+        reference: grid_matrix[(i, j)],
+        unit: "kg/m²".into(),
+        tolerance: Tolerance::absolute(ADDED_MASS_AGREEMENT * grid.diagonal(0), "the accuracy asserted for the grid's matrix (tests/model/added_mass.rs), relative to 𝓜_11"),
         ..Check::default()
     });
 }

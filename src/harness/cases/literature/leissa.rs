@@ -35,7 +35,7 @@ pub(super) fn leissa(checks: &mut CheckList) -> Section {
             let exact = PI * PI * ((m * m) as f64 + ratio * ratio * (n * n) as f64);
             let omega = 2.0 * PI * plate.frequency_in_air_hz(Mode { m, n });
             let ours = omega * a * a * (rho * h / d).sqrt();
-            checks.add(Check {
+            checks.add(Kind::Verification, format!("leissa/a_b_{}/mode_{m}_{n}", sig(ratio, 3)), Check {
                 name: format!("Leissa a/b = {} ({m},{n}): λ = ωa²√(ρh/D)", sig(ratio, 3)),
                 source: "exact solution: Leissa (1969) Eq. (4.20), λ = π²(m² + (a/b)²n²), the simply-supported classical plate (tabulated at these a/b by Leissa 1973)".into(),
                 computed: ours,

@@ -47,7 +47,7 @@ pub(super) fn mindlin_isotropic(
             2.0 * PI * plate.frequency_in_air_hz(Mode { m: 1, n: 1 }) * a * a * (rho * h / d).sqrt()
         };
         let (ours, paper) = (lambda(true), lambda(false));
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, format!("{}/h_a_{h_over_a}", slug(&source)), Check {
             name: format!("{source}, h/a = {h_over_a}, k = {}: λ = ωa²√(ρh/D), FSDT with rotary inertia", sig(k, 5)),
             source: format!(
                 "{source} (FSDT), as reproduced in Table 2 of arXiv:2009.05597 and transcribed in saullocastro/panels (reference/{file}, row {})",

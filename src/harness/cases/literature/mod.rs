@@ -26,7 +26,7 @@
 //! the cross-ply laminate and the case's run.
 
 use crate::error::{HarnessError, InputError};
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Tolerance, slug};
 use crate::harness::{Block, CaseOutput, Section, Table};
 use crate::model::laminate::{Lamina, Laminate};
 use crate::model::plate::{Mode, Plate};

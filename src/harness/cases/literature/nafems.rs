@@ -29,13 +29,16 @@ pub(super) fn fv52(
         "classical [Hz]",
         "gap",
     ]);
-    let mut worst = 0.0f64;
+    // The mode farthest from its 3-D value: (mode number, ours [Hz], 3-D [Hz], |gap|).
+    let mut worst = (String::new(), f64::NAN, f64::NAN, 0.0f64);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for r in &rows {
         let ours = mindlin.frequency_in_air_hz(r.mode);
         let gap = (ours - r.f_hz.value) / r.f_hz.value;
-        worst = worst.max(gap.abs());
-        checks.add(Check {
+        if gap.abs() > worst.3 {
+            worst = (r.mode_number.clone(), ours, r.f_hz.value, gap.abs());
+        }
+        checks.add(Kind::BeyondThePaper, format!("fv52/mode_{}", r.mode_number), Check {
             name: format!(
                 "FV52 mode {} ({},{}): FSDT with rotary inertia, k = π²/12",
                 r.mode_number, r.mode.m, r.mode.n
@@ -79,17 +82,17 @@ pub(super) fn fv52(
             percent((classical - r.f_hz.value) / r.f_hz.value),
         ]);
     }
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, "fv52/worst_gap", Check {
         name: "FV52: FSDT with rotary inertia and k = π²/12 within 0.05 % of 3-D".into(),
         source: format!(
-            "NAFEMS FV52 (reference/{file}), the largest |relative gap| over its {} out-of-plane modes",
+            "NAFEMS FV52 (reference/{file}, mode {}), a 3-D elasticity reference: the mode of the largest relative gap of its {} out-of-plane modes",
+            worst.0,
             rows.len()
         ),
-        computed: worst,
-        reference: 0.0,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(
+        computed: worst.1,
+        reference: worst.2,
+        unit: "Hz".into(),
+        tolerance: Tolerance::relative(
             FV52_FSDT_ACCURACY,
             "the accuracy expected of FSDT with rotatory inertia and Mindlin's k = π²/12 at a/h = 10, declared before the run",
         ),
@@ -103,7 +106,7 @@ pub(super) fn fv52(
                 "\nThe paper's theory (no rotatory inertia, k = 5/6) is {} to {} from the 3-D reference on this thick plate; with rotatory inertia and Mindlin's k = π²/12 the largest gap is {}.\n",
                 percent(lo),
                 percent(hi),
-                percent(worst)
+                percent(worst.3)
             )),
         ],
     ))
@@ -137,17 +140,21 @@ pub(super) fn thin_plate(
             r.mode_number, r.mode.m, r.mode.n
         );
         let source = format!("reference/{file}, mode {}", r.mode_number);
-        checks.add(Check {
-            name: format!("{label}: classical closed form"),
-            source: format!(
-                "{source}; computed: Leissa (1969) Eq. (4.20), the theory of the reference"
-            ),
-            computed: classical,
-            reference: r.f_hz.value,
-            unit: "Hz".into(),
-            tolerance: tolerance.clone(),
-            ..Check::default()
-        });
+        checks.add(
+            Kind::Verification,
+            format!("nafems_classical/mode_{}", r.mode_number),
+            Check {
+                name: format!("{label}: classical closed form"),
+                source: format!(
+                    "{source}; computed: Leissa (1969) Eq. (4.20), the theory of the reference"
+                ),
+                computed: classical,
+                reference: r.f_hz.value,
+                unit: "Hz".into(),
+                tolerance: tolerance.clone(),
+                ..Check::default()
+            },
+        );
         // Declared from the exact theory difference, FSDT against the classical closed form,
         // before the comparison with the printed value.
         let shear = (ours - classical) / classical;
@@ -161,16 +168,20 @@ pub(super) fn thin_plate(
         } else {
             Expected::Pass
         };
-        checks.add(Check {
-            name: format!("{label}: the paper's FSDT"),
-            source,
-            computed: ours,
-            reference: r.f_hz.value,
-            unit: "Hz".into(),
-            tolerance,
-            expected,
-            ..Check::default()
-        });
+        checks.add(
+            Kind::BeyondThePaper,
+            format!("nafems_fsdt/mode_{}", r.mode_number),
+            Check {
+                name: format!("{label}: the paper's FSDT"),
+                source,
+                computed: ours,
+                reference: r.f_hz.value,
+                unit: "Hz".into(),
+                tolerance,
+                expected,
+                ..Check::default()
+            },
+        );
         table.row(vec![
             r.mode_number.clone(),
             format!("({},{})", r.mode.m, r.mode.n),

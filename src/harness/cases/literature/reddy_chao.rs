@@ -112,7 +112,7 @@ pub(super) fn reddy_chao(
         thin.a_over_h
     );
     for r in &rows {
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, format!("reddy_chao/a_h_{}", r.a_over_h), Check {
             name: format!(
                 "Reddy & Chao [0/90/0] a/h = {}: ω̄ = ωa²/h·√(ρ/E2), FSDT with rotary inertia",
                 r.a_over_h

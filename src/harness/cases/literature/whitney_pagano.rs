@@ -57,7 +57,7 @@ pub(super) fn whitney_pagano(
         if paper_gap > hi {
             (hi, a_over_h_of_hi) = (paper_gap, a_over_h);
         }
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, format!("whitney_pagano/a_h_{a_over_h}"), Check {
             name: format!(
                 "Whitney & Pagano [0/90/90/0] a/h = {a_over_h}: ω̄ = ωa²/h·√(ρ/E2), FSDT with rotary inertia"
             ),

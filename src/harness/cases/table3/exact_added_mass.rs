@@ -17,7 +17,7 @@
 use super::{FILE, Plates, Row};
 use crate::error::{HarnessError, InputError};
 use crate::harness::claims::Claim;
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance, slug};
 use crate::harness::prose::ProseValue;
 use crate::harness::rms_and_max;
 use crate::harness::slots::LSDYNA_REL_TOL;
@@ -170,7 +170,7 @@ fn validation_checks(checks: &mut CheckList, row: &Row, v: &Values) {
         ("exact coupled added mass", v.coupled_hz),
     ];
     for (what, f) in models {
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, format!("exact_vs_lsdyna/{}/{}", row.key(), slug(what)), Check {
             name: format!(
                 "{} in water, {what} vs LS-DYNA/USA (validation)",
                 row.label()
@@ -204,7 +204,7 @@ fn validation_checks(checks: &mut CheckList, row: &Row, v: &Values) {
         } else {
             Expected::Pass
         };
-        checks.add(Check {
+        checks.add(Kind::BeyondThePaper, format!("exact_ratio_vs_lsdyna/{}/{}", row.key(), slug(what)), Check {
             name: format!("{} f_water/f_air, {what} added mass vs LS-DYNA/USA's ratio", row.label()),
             source: format!(
                 "{} over column \"f_air_numerical_hz\": the fluid loading alone, free of the in-air difference",
@@ -322,7 +322,7 @@ fn claim_checks(
         "Sec. 4.2",
         "using the improved formulation of water-added mass, Eq. (28), could bring an improvement to the natural frequencies of the steel and composite plates",
     );
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, "exact_added_mass/improved_closer", Check {
         name: "improved added mass is closer to the exact one than Greenspon".into(),
         source: "Sec. 4.2; RMS relative difference of the areal added mass from the exact (Rayleigh) value over the 16 modes of Table 3".into(),
         computed: rms_improved,
@@ -347,7 +347,7 @@ fn claim_checks(
         })?;
     let [greenspon, _, exact, lsdyna] = v.added_kg_per_m2;
     let gap = (exact - greenspon) / exact * 100.0;
-    checks.add(Check {
+    checks.add(Kind::BeyondThePaper, "exact_added_mass/above_greenspon", Check {
         name: "exact added mass above Greenspon, thick CFRP [1,1]".into(),
         source: format!(
             "{}; {}: (exact − Greenspon)/exact",

@@ -10,7 +10,7 @@
 
 use crate::error::{HarnessError, InputError};
 use crate::harness::claims::Claim;
-use crate::harness::compare::{Check, CheckList, Expected, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance, slug};
 use crate::harness::prose::Prose;
 use crate::harness::rounding::{frequencies, lamina_rounding_hz};
 use crate::harness::slots::LSDYNA_REL_TOL;
@@ -56,6 +56,13 @@ impl Row {
             "{} a/h={} [{},{}]",
             self.material, self.a_over_h, self.mode.m, self.mode.n
         )
+    }
+    /// The row in a check id: `steel_a_h_17_mode_1_1`.
+    fn key(&self) -> String {
+        slug(&format!(
+            "{} a/h {} mode {} {}",
+            self.material, self.a_over_h, self.mode.m, self.mode.n
+        ))
     }
     fn provenance(&self, column: &str) -> String {
         format!(
@@ -308,15 +315,19 @@ fn row_checks(checks: &mut CheckList, row: &Row, ours: &[f64; 3], lamina: &[f64;
                 printed.half_unit
             )
         };
-        checks.add(Check {
-            name: format!("{} {}", row.label(), what[k]),
-            source: row.provenance(columns[k]),
-            computed: ours[k],
-            reference: printed.value,
-            unit: "Hz".into(),
-            tolerance: Tolerance::absolute(printed.half_unit + lamina[k], reason),
-            ..Check::default()
-        });
+        checks.add(
+            Kind::Reproduction,
+            format!("analytical/{}/{}", row.key(), columns[k]),
+            Check {
+                name: format!("{} {}", row.label(), what[k]),
+                source: row.provenance(columns[k]),
+                computed: ours[k],
+                reference: printed.value,
+                unit: "Hz".into(),
+                tolerance: Tolerance::absolute(printed.half_unit + lamina[k], reason),
+                ..Check::default()
+            },
+        );
     }
 
     // Validation against LS-DYNA/USA: not reproduction. Expected outcome from the paper's own
@@ -342,7 +353,7 @@ fn row_checks(checks: &mut CheckList, row: &Row, ours: &[f64; 3], lamina: &[f64;
         } else {
             Expected::Pass
         };
-        checks.add(Check {
+        checks.add(Kind::Reproduction, format!("lsdyna/{}/{}", row.key(), slug(what[k])), Check {
             name: format!("{} {} vs LS-DYNA/USA (validation)", row.label(), what[k]),
             source: format!(
                 "{}; the paper's own analytical value is {} from it (its Discrep. column prints {} % relative to the analytical value)",
@@ -384,27 +395,31 @@ fn row_checks(checks: &mut CheckList, row: &Row, ours: &[f64; 3], lamina: &[f64;
             Expected::Pass
         };
         recomputed[k] = pct;
-        checks.add(Check {
-            name: format!(
-                "{} {} recomputed from printed frequencies",
-                row.label(),
-                names[k]
-            ),
-            source: row.provenance(discrep_columns[k]),
-            computed: pct,
-            reference: printed_discrep[k].value,
-            unit: "%".into(),
-            tolerance: Tolerance::absolute(
-                bound + printed_discrep[k].half_unit,
-                format!(
-                    "±{} % from rounding of the two printed frequencies, ±{} % printed",
-                    sig(bound, 2),
-                    printed_discrep[k].half_unit
+        checks.add(
+            Kind::Reproduction,
+            format!("discrep/{}/{}", row.key(), slug(what[k])),
+            Check {
+                name: format!(
+                    "{} {} recomputed from printed frequencies",
+                    row.label(),
+                    names[k]
                 ),
-            ),
-            expected,
-            ..Check::default()
-        });
+                source: row.provenance(discrep_columns[k]),
+                computed: pct,
+                reference: printed_discrep[k].value,
+                unit: "%".into(),
+                tolerance: Tolerance::absolute(
+                    bound + printed_discrep[k].half_unit,
+                    format!(
+                        "±{} % from rounding of the two printed frequencies, ±{} % printed",
+                        sig(bound, 2),
+                        printed_discrep[k].half_unit
+                    ),
+                ),
+                expected,
+                ..Check::default()
+            },
+        );
     }
     recomputed
 }
@@ -488,21 +503,25 @@ fn claim_checks(
         "Sec. 4.2",
         "the inclusion of water-added mass decreases the in-air natural frequencies to half or even more than half in some cases",
     );
-    checks.add(Check {
-        name: "water-added mass halves some in-air frequencies".into(),
-        source: halving.cited(),
-        computed: min_ratio,
-        reference: 0.5,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(
-            0.0,
-            "a one-sided claim: the smallest in-water/in-air ratio must be ≤ 0.5",
-        ),
-        claim: Some(halving),
-        ..Check::default()
-    });
-    checks.add(Check {
+    checks.add(
+        Kind::Reproduction,
+        "claim/added_mass_halves",
+        Check {
+            name: "water-added mass halves some in-air frequencies".into(),
+            source: halving.cited(),
+            computed: min_ratio,
+            reference: 0.5,
+            unit: "1".into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(
+                0.0,
+                "a one-sided claim: the smallest in-water/in-air ratio must be ≤ 0.5",
+            ),
+            claim: Some(halving),
+            ..Check::default()
+        },
+    );
+    checks.add(Kind::Reproduction, "claim/improved_closer_to_lsdyna", Check {
         name: "improved added mass is closer to LS-DYNA/USA than Greenspon".into(),
         source: "Sec. 4.2: \"using the improved formulation of water-added mass, Eq. (28), could bring an improvement to the natural frequencies\"; RMS relative error against the 16 numerical in-water frequencies".into(),
         computed: rms_and_max(&err_impr).0,
@@ -538,7 +557,7 @@ fn claim_checks(
     let gap = (mf_lsdyna - mf_greenspon) / mf_lsdyna * 100.0;
     let frequency_gap =
         (thick_cfrp_11.water_original.value - water) / thick_cfrp_11.water_original.value;
-    checks.add(Check {
+    checks.add(Kind::Reproduction, "claim/lsdyna_above_greenspon", Check {
         name: "LS-DYNA/USA added mass above Greenspon, thick CFRP [1,1]".into(),
         source: "Sec. 3.3: \"LS-DYNA/USA (DAA1) is found to have a larger water-added mass compared to ... (Greenspon 1961), with a relative error of about 12% for mode [1,1]\"; LS-DYNA's added mass inferred from Table 3 as ms((f_air/f_water)² − 1) with its numerical frequencies".into(),
         computed: gap,
@@ -605,6 +624,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     for i in &interpretations {
         i.gate(
             &mut checks,
+            &slug(&i.question),
             &format!("reading gated for {} is the best supported", i.question),
         );
     }

@@ -5,7 +5,7 @@
 
 use super::{Plates, Row};
 use crate::error::HarnessError;
-use crate::harness::compare::{Check, CheckList, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Kind, Tolerance};
 use crate::harness::{Block, Section, Table};
 use crate::model::readings::{CfrpStacking, Reading};
 use crate::model::ritz::RitzPlate;
@@ -36,7 +36,8 @@ pub fn navier_cost(
         "Navier vs LS-DYNA",
         "Ritz vs LS-DYNA",
     ]);
-    let mut worst_convergence = 0.0f64;
+    // The row whose frequency changes most between the two series: (label, coarse, fine) [Hz].
+    let mut worst: Option<(String, f64, f64)> = None;
     // The Ritz plates of each CFRP a/h at both term counts, built side by side (four
     // independent eigenproblems of a few hundred unknowns each).
     let mut sizes: Vec<(String, crate::model::plate::Plate)> = Vec::new();
@@ -85,7 +86,12 @@ pub fn navier_cost(
         let navier = plate.frequency_in_air_hz(row.mode);
         let lsdyna = row.air_numerical.value;
         let convergence = (c.frequency_hz - r.frequency_hz) / r.frequency_hz;
-        worst_convergence = worst_convergence.max(convergence.abs());
+        if worst
+            .as_ref()
+            .is_none_or(|(_, wc, wf)| convergence.abs() > ((wc - wf) / wf).abs())
+        {
+            worst = Some((row.label(), c.frequency_hz, r.frequency_hz));
+        }
         total += 1;
         if r.frequency_hz < navier {
             lowered += 1;
@@ -106,14 +112,15 @@ pub fn navier_cost(
             percent((r.frequency_hz - lsdyna) / lsdyna),
         ]);
     }
-    checks.add(Check {
+    let (worst_label, worst_coarse_hz, worst_fine_hz) =
+        worst.unwrap_or_else(|| ("no CFRP row".into(), f64::NAN, f64::NAN));
+    checks.add(Kind::Verification, "navier_cost/ritz_converged", Check {
         name: format!("Ritz with D16, D26 converged in the number of terms (N = {COARSER_TERMS} vs {TERMS})"),
-        source: "model vs model: the largest relative change of the eight CFRP in-air frequencies between the two series".into(),
-        computed: worst_convergence,
-        reference: 0.0,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(
+        source: format!("model vs model: the in-air frequency of {worst_label}, the one of the eight CFRP modes that changes most between the two series, at N = {COARSER_TERMS} (computed) and N = {TERMS} (reference)"),
+        computed: worst_coarse_hz,
+        reference: worst_fine_hz,
+        unit: "Hz".into(),
+        tolerance: Tolerance::relative(
             CONVERGED,
             "the section discusses Ritz − Navier changes of 0.1 % and more; a series change below 0.02 % leaves them unchanged",
         ),
