@@ -1,5 +1,7 @@
 //! Command-line interface: `validate`, `list`, `run`, `simulate`, `bench`, `sweep`, `modes`. Part
-//! of the binary only: the library does the work and knows nothing of the command line.
+//! of the binary only, and thin: it parses the command line, checks standard output, shows
+//! progress and messages on standard error, and maps outcomes to exit statuses; the commands'
+//! bodies are in the library ([`undex_daa::commands`]), which knows nothing of the command line.
 //!
 //! Every write to standard output is checked: a closed pipe (`| head`) ends the command quietly,
 //! any other write error (a full disk, `> /dev/full`) is an error with exit status 2.
@@ -8,16 +10,9 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
-use undex_daa::export::CsvRows;
-use undex_daa::files::output_file::{OutputFile, Ownership};
-use undex_daa::files::owned_folder;
-use undex_daa::harness::{self, CaseOutput};
-use undex_daa::model::plate::mode_frequencies;
-use undex_daa::numfmt::sig;
+use undex_daa::commands::{self, Console, Outcome};
 use undex_daa::reference::ReferenceStore;
-use undex_daa::report;
-use undex_daa::scenario::{Scenario, SetupFor};
-use undex_daa::simulate::{self, RunControl};
+use undex_daa::simulate;
 
 const EXAMPLES: &str = "Examples:
   undex-daa validate                      run every paper case, write report/
@@ -175,21 +170,31 @@ impl Stdout {
             checked: false,
         }
     }
-    /// The writer, once standard output is known to be writable.
-    fn writer(&mut self) -> anyhow::Result<&mut std::io::BufWriter<std::io::Stdout>> {
+    /// An error unless standard output is writable, checked once, at the first write (so a
+    /// command that writes nothing there, as `simulate --out`, runs with it closed).
+    fn check(&mut self) -> std::io::Result<()> {
         if !self.checked {
-            check_stdout_writable()?;
+            check_stdout_writable().map_err(|e| std::io::Error::other(format!("{e:#}")))?;
             self.checked = true;
         }
-        Ok(&mut self.out)
-    }
-    fn print(&mut self, text: &str) -> anyhow::Result<()> {
-        self.writer()?
-            .write_all(text.as_bytes())
-            .context("writing to standard output")
+        Ok(())
     }
     fn finish(mut self) -> anyhow::Result<()> {
         self.out.flush().context("writing to standard output")
+    }
+}
+
+impl Write for Stdout {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.check()?;
+        self.out.write(buf)
+    }
+    fn write_all(&mut self, buf: &[u8]) -> std::io::Result<()> {
+        self.check()?;
+        self.out.write_all(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.out.flush()
     }
 }
 
@@ -258,564 +263,85 @@ fn store(reference: Option<PathBuf>) -> ReferenceStore {
     reference.map_or_else(ReferenceStore::bundled, ReferenceStore::new)
 }
 
-fn all_as_expected(outputs: &[CaseOutput]) -> bool {
-    outputs
-        .iter()
-        .all(|o| o.checks.iter().all(|r| r.status.as_expected()))
-}
+/// The terminal as the commands' console: lines on standard error, progress bars there when it
+/// is a terminal (hidden otherwise).
+struct Terminal;
 
-fn checks_table(o: &CaseOutput) -> String {
-    let mut t = format!("{}: {}\n", o.name, o.title);
-    t.push_str(&format!(
-        "{:<70} {:>14} {:>14} {:>12}  status\n",
-        "check", "reference", "ours", "allowance"
-    ));
-    for r in &o.checks {
-        t.push_str(&format!(
-            "{:<70} {:>14} {:>14} {:>12}  {}\n",
-            r.check.name,
-            sig(r.check.reference, 6),
-            sig(r.check.computed, 6),
-            sig(r.allowance, 3),
-            r.status.label()
-        ));
+struct Bar(indicatif::ProgressBar);
+
+impl commands::Progress for Bar {
+    fn set(&self, done: u64) {
+        self.0.set_position(done);
     }
-    t
-}
-
-/// A progress bar on stderr when stderr is a terminal; hidden otherwise.
-fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let bar = indicatif::ProgressBar::new(len);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {eta} left")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    bar.set_message(what.to_string());
-    bar
-}
-
-fn print_warnings(warnings: &[String]) {
-    for w in warnings {
-        say!("warning: {w}");
+    fn finish(&self) {
+        self.0.finish_and_clear();
     }
 }
 
+impl Console for Terminal {
+    fn say(&self, line: &str) {
+        say!("{line}");
+    }
+    fn progress(&self, len: u64, what: &str) -> Box<dyn commands::Progress> {
+        if !std::io::stderr().is_terminal() {
+            return Box::new(Bar(indicatif::ProgressBar::hidden()));
+        }
+        let bar = indicatif::ProgressBar::new(len);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {eta} left")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar.set_message(what.to_string());
+        Box::new(Bar(bar))
+    }
+}
+
+/// Run the parsed command: its body is in the library ([`undex_daa::commands`]).
 pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
     let mut out = Stdout::new();
-    let code = match cli.command {
+    let console = Terminal;
+    let outcome = match cli.command {
         Command::Validate {
             out: dir,
             reference,
             cases,
-        } => {
-            owned_folder::check_folder(&dir, owned_folder::REPORT_MARKER)?;
-            let outputs = harness::run_named(&store(reference), &cases)?;
-            let written = owned_folder::write_report(&dir, &report::render(&outputs))?;
-            print_warnings(&written.warnings);
-            for o in &outputs {
-                for r in o.checks.iter().filter(|r| !r.status.as_expected()) {
-                    say!(
-                        "{}: {} / {}: ours {} vs reference {}; reproduce: `undex-daa run {}` or `cargo test {}`",
-                        r.status.label(),
-                        o.name,
-                        r.check.name,
-                        sig(r.check.computed, 6),
-                        sig(r.check.reference, 6),
-                        o.name,
-                        o.name
-                    );
-                }
-            }
-            let total: usize = outputs.iter().map(|o| o.checks.len()).sum();
-            let bad: usize = outputs
-                .iter()
-                .map(|o| o.checks.iter().filter(|r| !r.status.as_expected()).count())
-                .sum();
-            say!(
-                "{total} checks in {} cases; {bad} not as expected; report written to {}",
-                outputs.len(),
-                written.folder.display()
-            );
-            if all_as_expected(&outputs) { 0 } else { 1 }
-        }
+        } => commands::validate::validate(&dir, &store(reference), &cases, &console)?,
         Command::List { checks, reference } => {
-            if checks {
-                for o in harness::run_all(&store(reference))? {
-                    let line = format!("{} — {} ({} checks)\n", o.name, o.title, o.checks.len());
-                    out.print(&line)?;
-                    for r in &o.checks {
-                        out.print(&format!("  {}\n", r.check.name))?;
-                    }
-                }
-            } else {
-                for c in harness::registry() {
-                    out.print(&format!("{} — {}\n", c.name, c.title))?;
-                }
-            }
-            0
+            commands::validate::list(&mut out, &store(reference), checks)?;
+            Outcome::Done
         }
         Command::Run { case, reference } => {
-            let c = harness::find(&case)?;
-            let o = c.run_checked(&store(reference))?;
-            out.print(&checks_table(&o))?;
-            if all_as_expected(std::slice::from_ref(&o)) {
-                0
-            } else {
-                1
-            }
+            commands::validate::run(&mut out, &store(reference), &case)?
         }
         Command::Simulate {
             scenario,
             out: file,
         } => {
-            simulate_command(&scenario, file, &mut out)?;
-            0
+            commands::simulate::simulate(&mut out, &scenario, file.as_deref(), &console)?;
+            Outcome::Done
         }
         Command::Bench {
             csv,
             out: dir,
             repeats,
         } => {
-            if let Some(dir) = &dir {
-                owned_folder::check_folder(dir, owned_folder::BENCH_MARKER)?;
-            }
-            let bar = progress_bar(undex_daa::bench::MEASUREMENTS as u64, "bench");
-            let paper = undex_daa::paper::Paper::bundled()?;
-            let results =
-                undex_daa::bench::run(&paper, repeats, &|done| bar.set_position(done as u64))?;
-            bar.finish_and_clear();
-            let md = undex_daa::report::timing::timing_markdown(&results);
-            if let Some(dir) = dir {
-                let files = vec![
-                    (PathBuf::from("TIMING.md"), md.clone().into_bytes()),
-                    (
-                        PathBuf::from("timing_work_precision.svg"),
-                        undex_daa::report::timing::work_precision_svg(&results).into_bytes(),
-                    ),
-                ];
-                let w =
-                    owned_folder::write_folder(&dir, owned_folder::BENCH_MARKER, "bench", &files)?;
-                say!("timing written to {}", w.folder.display());
-            }
-            if csv {
-                let mut rows = results.table5.clone();
-                rows.extend(results.work_precision.iter().cloned());
-                out.print(&undex_daa::report::timing::to_csv(&rows))?;
-            } else {
-                out.print(&md)?;
-            }
-            0
+            commands::bench::bench(&mut out, csv, dir.as_deref(), repeats, &console)?;
+            Outcome::Done
         }
         Command::Sweep { scenario, out: dir } => {
-            sweep_command(&scenario, &dir)?;
-            0
+            commands::sweep::sweep(&scenario, &dir, &console)?;
+            Outcome::Done
         }
         Command::Modes { scenario, coupled } => {
-            let s = Scenario::load(&scenario)?;
-            print_warnings(&s.warnings());
-            let (plate, modes) = s.plate_for_modes()?;
-            s.check_setup_work(if coupled {
-                SetupFor::ModesCoupled
-            } else {
-                SetupFor::Modes
-            })?;
-            let not_finite = |what: String| {
-                anyhow::anyhow!(
-                    "{}: {what} is not a finite positive number: the inputs are outside what double precision can represent for this model",
-                    scenario.display()
-                )
-            };
-            if coupled {
-                let wet = undex_daa::model::wet_modes::coupled_wet_modes(plate, &s.fluid, modes)
-                    .ok_or_else(|| not_finite("the total mass matrix".into()))?;
-                if let Some(w) = wet
-                    .iter()
-                    .find(|w| !(w.frequency_hz.is_finite() && w.frequency_hz > 0.0))
-                {
-                    return Err(not_finite(format!("the wet frequency {}", w.frequency_hz)));
-                }
-                out.print(&undex_daa::export::to_string(
-                    "mode,f_water_hz,dominant_m,dominant_n,participation",
-                    wet.iter().enumerate().map(|(k, w)| {
-                        vec![
-                            (k + 1).to_string(),
-                            sig(w.frequency_hz, 10),
-                            w.dominant.m.to_string(),
-                            w.dominant.n.to_string(),
-                            sig(w.participation, 6),
-                        ]
-                    }),
-                ))?;
-            } else {
-                let rows = mode_frequencies(plate, &s.fluid, modes);
-                if let Some(r) = rows.iter().find(|r| {
-                    ![
-                        r.f_air_hz,
-                        r.f_water_greenspon_hz,
-                        r.f_water_improved_hz,
-                        r.f_water_rayleigh_hz,
-                    ]
-                    .iter()
-                    .all(|f| f.is_finite() && *f > 0.0)
-                }) {
-                    return Err(not_finite(format!(
-                        "a frequency of mode ({},{}) ({} / {} / {} / {} Hz)",
-                        r.mode.m,
-                        r.mode.n,
-                        r.f_air_hz,
-                        r.f_water_greenspon_hz,
-                        r.f_water_improved_hz,
-                        r.f_water_rayleigh_hz
-                    )));
-                }
-                out.print(&undex_daa::export::to_string(
-                    "m,n,f_air_hz,f_water_greenspon_hz,f_water_improved_hz,f_water_rayleigh_hz",
-                    rows.iter().map(|row| {
-                        vec![
-                            row.mode.m.to_string(),
-                            row.mode.n.to_string(),
-                            sig(row.f_air_hz, 10),
-                            sig(row.f_water_greenspon_hz, 10),
-                            sig(row.f_water_improved_hz, 10),
-                            sig(row.f_water_rayleigh_hz, 10),
-                        ]
-                    }),
-                ))?;
-            }
-            0
+            commands::modes::modes(&mut out, &scenario, coupled, &console)?;
+            Outcome::Done
         }
     };
     out.finish()?;
-    Ok(code)
-}
-
-/// `simulate`: rows are streamed to the file (through its temporary sibling) or to stdout as
-/// they are computed; a summary and any warnings go to stderr.
-fn simulate_command(
-    scenario: &std::path::Path,
-    file: Option<PathBuf>,
-    out: &mut Stdout,
-) -> anyhow::Result<()> {
-    let s = Scenario::load(scenario)?;
-    if s.fluid_model == undex_daa::scenario::FluidModel::Retarded {
-        return retarded_command(&s, file, out);
-    }
-    let (wave, structure, solver) = s.simulation()?;
-    s.check_setup_work(SetupFor::Run)?;
-    print_warnings(&s.warnings());
-    let system = undex_daa::model::daa1::ModalSystem::of_structure(s.fluid, wave, structure);
-    let system = if s.baffle { system.baffled() } else { system };
-    let named = |e: simulate::SimulationError| {
-        anyhow::Error::new(e).context(scenario.display().to_string())
-    };
-    let checked = simulate::check_run(&system, &solver).map_err(named)?;
-    let steps = checked.steps();
-    // The paper's step rule, Sec. 2.1, for this case (on stderr: stdout is the CSV).
-    let rule = system.paper_step_rule_s();
-    say!(
-        "{}: {} modes, {} steps of {} s with {}; the paper's rule Δt ≤ π/(200ω) = {} s for the fundamental mode{}",
-        scenario.display(),
-        system.modes.len(),
-        steps,
-        sig(solver.time_step_s, 4),
-        solver.scheme.name(),
-        sig(rule, 4),
-        if solver.time_step_s <= rule {
-            ""
-        } else {
-            " (this step exceeds it: stable, but coarser than the paper's accuracy rule)"
-        }
-    );
-    let bar = progress_bar(steps, "simulate");
-    let progress = |done: u64, _total: u64| bar.set_position(done);
-    let control = RunControl {
-        progress: Some(&progress),
-        cancel: Some(undex_daa::files::interrupt::flag()),
-        // The output-to-output stepping runs on one thread, so the core count (cgroup reads:
-        // 50–80 µs of a 2–3 ms run here) is asked only for the step loops that use it.
-        threads: if simulate::at_output_interval(&solver) {
-            1
-        } else {
-            std::thread::available_parallelism().map_or(1, |n| n.get())
-        },
-    };
-    let summary = match file {
-        Some(path) => {
-            let mut f = OutputFile::create(&path, Ownership::FirstLine(simulate::CSV_HEADER))?;
-            let mut csv = CsvRows::numbers_after_header(&mut f, simulate::CSV_HEADER);
-            let summary = checked
-                .run(&[], control, |row, _| {
-                    csv.numbers(&simulate::csv_numbers(row))
-                })
-                .map_err(named)?;
-            csv.into_inner()
-                .and_then(|w| w.flush())
-                .with_context(|| format!("{}: cannot write", path.display()))?;
-            let target = f.commit()?;
-            say!("written to {}", target.display());
-            summary
-        }
-        None => {
-            let mut csv = CsvRows::numbers_with_header(out.writer()?, simulate::CSV_HEADER)
-                .context("writing to standard output")?;
-            let summary = checked
-                .run(&[], control, |row, _| {
-                    csv.numbers(&simulate::csv_numbers(row))
-                })
-                .map_err(named)?;
-            csv.flush().context("writing to standard output")?;
-            summary
-        }
-    };
-    bar.finish_and_clear();
-    for line in summary_lines(&s, &system, &solver, &summary) {
-        say!("{line}");
-    }
-    Ok(())
-}
-
-/// Most steps of a `fluid.model = "retarded"` run: its history is kept in memory (the output
-/// is written after the run), 40 bytes a step.
-const MAX_RETARDED_STEPS: u64 = 2_000_000;
-/// Most multiply–adds of a `fluid.model = "retarded"` run's convolution (about 10⁹ a second
-/// on one core: a minute and a half).
-const MAX_RETARDED_WORK: u64 = 100_000_000_000;
-
-fn retarded_command(s: &Scenario, file: Option<PathBuf>, out: &mut Stdout) -> anyhow::Result<()> {
-    let (wave, structure, solver) = s.retarded()?;
-    print_warnings(&s.warnings());
-    let steps = simulate::step_count(solver.time_step_s, solver.duration_s);
-    if steps > MAX_RETARDED_STEPS {
-        anyhow::bail!(
-            "{}: solver.duration / solver.time_step = {steps} steps, more than the {MAX_RETARDED_STEPS} the exact acoustics keeps in memory: raise solver.time_step or shorten solver.duration",
-            s.file.display()
-        );
-    }
-    let system = structure.system(&s.fluid, solver.time_step_s);
-    let work = system.work(steps);
-    if work > MAX_RETARDED_WORK {
-        anyhow::bail!(
-            "{}: the exact acoustics would take {work:.3e} multiply–adds ({steps} steps × {} kernel points × {} mode pairs), more than {MAX_RETARDED_WORK:.0e}: lower structure.modes, raise solver.time_step or shorten solver.duration",
-            s.file.display(),
-            system.kernel.len(),
-            system.probe.len().pow(2)
-        );
-    }
-    let bar = progress_bar(steps, "exact acoustics");
-    let history = system.response_with(&wave, steps as usize, solver.cavitation, &|done| {
-        bar.set_position(done as u64)
-    });
-    bar.finish_and_clear();
-    let every = solver.output_every.max(1) as usize;
-    let rows = history.iter().step_by(every).map(|x| simulate::Sample {
-        t_s: x.t_s,
-        w_m: x.w_m,
-        v_m_per_s: x.v_m_per_s,
-        a_m_per_s2: x.a_m_per_s2,
-        p_total_pa: x.p_total_pa,
-        p_scattered_pa: x.p_total_pa - 2.0 * wave.pressure_pa(x.t_s),
-    });
-    let mut csv = CsvRows::numbers_after_header(
-        Vec::with_capacity(64 * (history.len() / every + 2)),
-        simulate::CSV_HEADER,
-    );
-    for r in rows {
-        csv.numbers(&simulate::csv_numbers(&r))
-            .expect("writing to memory");
-    }
-    let text = csv.into_string();
-    match file {
-        Some(path) => {
-            // The output file writes the header line itself.
-            let mut f = OutputFile::create(&path, Ownership::FirstLine(simulate::CSV_HEADER))?;
-            f.write_all(text.as_bytes())
-                .with_context(|| format!("{}: cannot write", path.display()))?;
-            let target = f.commit()?;
-            say!("written to {}", target.display());
-        }
-        None => {
-            out.print(&format!("{}\n", simulate::CSV_HEADER))?;
-            out.print(&text)?;
-        }
-    }
-    let (w, t) = history.iter().fold((0.0f64, 0.0), |(w, t), x| {
-        if x.w_m.abs() > w {
-            (x.w_m.abs(), x.t_s)
-        } else {
-            (w, t)
-        }
-    });
-    let what = match &structure {
-        undex_daa::scenario::RetardedStructure::Rigid { size_m, .. } => format!(
-            "the baffled rigid plate ({} m × {} m, plate average)",
-            sig(size_m.0, 4),
-            sig(size_m.1, 4)
-        ),
-        undex_daa::scenario::RetardedStructure::Plate {
-            plate,
-            modes_per_direction,
-        } => format!(
-            "the baffled plate ({} m × {} m, {} modes, centre)",
-            sig(plate.length_x_m, 4),
-            sig(plate.length_y_m, 4),
-            modes_per_direction.pow(2)
-        ),
-    };
-    say!(
-        "{}: exact acoustics of {what} (retarded Rayleigh integral), {steps} steps of {} s",
-        s.file.display(),
-        sig(solver.time_step_s, 4)
-    );
-    say!(
-        "peak |w| = {} m at t = {} s (over all {steps} time steps)",
-        sig(w, 4),
-        sig(t, 4)
-    );
-    if let Some(first) = history.iter().find(|x| x.cavitating) {
-        say!(
-            "cavitation first clamped the pressure at t = {} s",
-            sig(first.t_s, 4)
-        );
-    }
-    if w > 0.0 && t >= (steps as f64 - 0.5) * solver.time_step_s {
-        say!("warning: {}", simulate::peak_at_end_warning(t));
-    }
-    if let undex_daa::scenario::RetardedStructure::Plate { plate, .. } = &structure {
-        if let Some(w) = simulate::decay_warning(plate, wave.decay_time_s()) {
-            say!("warning: {w}");
-        }
-        let ratio = w / plate.thickness_m();
-        say!("w_max/h = {}", sig(ratio, 4));
-        if ratio > undex_daa::model::plate::SMALL_DEFLECTION_LIMIT {
-            say!(
-                "warning: w_max/h = {} exceeds {}, the limit of the linear small-deflection theory (Sec. 5.1: results are valid only up to w_max/h ≤ 0.5; beyond it geometric nonlinearity, not modelled, takes over)",
-                sig(ratio, 3),
-                undex_daa::model::plate::SMALL_DEFLECTION_LIMIT
-            );
-        }
-    }
-    Ok(())
-}
-
-fn sweep_command(scenario: &std::path::Path, dir: &std::path::Path) -> anyhow::Result<()> {
-    let s = Scenario::load(scenario)?;
-    let (inputs, grid) = s.sweep_inputs()?;
-    s.check_setup_work(SetupFor::Run)?;
-    print_warnings(&s.warnings());
-    owned_folder::check_folder(dir, owned_folder::SWEEP_MARKER)?;
-    let (charges, standoffs) = (grid.charge_mass_kg.values(), grid.standoff_m.values());
-    let total = charges.len() * standoffs.len();
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let started = std::time::Instant::now();
-    let bar = progress_bar(total as u64, "sweep");
-    let points = undex_daa::sweep::run(&inputs, &grid, threads, &|done| {
-        bar.set_position(done as u64)
+    Ok(match outcome {
+        Outcome::Done => 0,
+        Outcome::NotAsExpected => 1,
     })
-    .with_context(|| scenario.display().to_string())?;
-    bar.finish_and_clear();
-    let title = format!(
-        "w_max/h of {} over TNT charge and standoff",
-        scenario
-            .file_stem()
-            .map_or_else(|| "the plate".into(), |n| n.to_string_lossy().into_owned())
-    );
-    let files = vec![
-        (
-            PathBuf::from("sweep.csv"),
-            undex_daa::sweep::to_csv(&points).into_bytes(),
-        ),
-        (
-            PathBuf::from("sweep.svg"),
-            undex_daa::report::sweep_map::sweep_svg(&points, &charges, &standoffs, &title)
-                .into_bytes(),
-        ),
-    ];
-    let w = owned_folder::write_folder(dir, owned_folder::SWEEP_MARKER, "sweep", &files)?;
-    let count = |f: &dyn Fn(undex_daa::sweep::InvalidReason) -> bool| {
-        points
-            .iter()
-            .filter(|p| p.invalid_reason.is_some_and(f))
-            .count()
-    };
-    let invalid = count(&|_| true);
-    let large = count(&|r| r.large_deflection());
-    let cavitation = count(&|r| r.cavitation());
-    say!(
-        "{}: {total} points ({} charges × {} standoffs) on {threads} threads in {} s; {invalid} outside the model's validity ({large} with w_max/h > {}, {cavitation} with τ/T0 < {}, T0 = 1/(4 f0)); written to {}",
-        scenario.display(),
-        charges.len(),
-        standoffs.len(),
-        sig(started.elapsed().as_secs_f64(), 3),
-        undex_daa::model::plate::SMALL_DEFLECTION_LIMIT,
-        undex_daa::model::plate::MIN_DECAY_OVER_T0,
-        w.folder.display()
-    );
-    Ok(())
-}
-
-/// The run's summary for stderr: peak deflection and its time, w_max/h for a plate, the TNT
-/// load's P0, τ and ψ, and a warning where the result is outside the model's validity.
-fn summary_lines(
-    s: &Scenario,
-    system: &undex_daa::model::daa1::ModalSystem,
-    solver: &simulate::Solver,
-    summary: &simulate::RunSummary,
-) -> Vec<String> {
-    use undex_daa::model::daa1::Structure;
-    let over = format!("over all {} time steps", summary.steps);
-    let mut lines = vec![format!(
-        "peak |w| = {} m at t = {} s ({over})",
-        sig(summary.peak_abs_deflection_m, 4),
-        sig(summary.peak_time_s, 4),
-    )];
-    if let Some(t) = summary.first_cavitation_s {
-        lines.push(format!(
-            "cavitation first clamped the pressure at t = {} s",
-            sig(t, 4)
-        ));
-    }
-    if let Some(tnt) = s.tnt {
-        let w = system.wave;
-        lines.push(format!(
-            "TNT {} kg at {} m (Eq. (2), Reid 1996): P0 = {} MPa, τ = {} s, ψ = ρw·cw·τ/ms = {}",
-            sig(tnt.charge_mass_kg, 4),
-            sig(tnt.standoff_m, 4),
-            sig(w.peak_pressure_pa() / 1e6, 4),
-            sig(-1.0 / w.exponent_per_s(), 4),
-            sig(
-                s.fluid
-                    .fsi_parameter(-1.0 / w.exponent_per_s(), system.areal_mass_kg_per_m2),
-                4
-            )
-        ));
-    }
-    match &s.structure {
-        Some(Structure::Plate { plate, .. }) => {
-            let ratio = summary.peak_abs_deflection_m / plate.thickness_m();
-            lines.push(format!("w_max/h = {}", sig(ratio, 4)));
-            if ratio > undex_daa::model::plate::SMALL_DEFLECTION_LIMIT {
-                lines.push(format!(
-                    "warning: w_max/h = {} exceeds {}, the limit of the linear small-deflection theory (Sec. 5.1: results are valid only up to w_max/h ≤ 0.5; beyond it geometric nonlinearity, not modelled, takes over)",
-                    sig(ratio, 3),
-                    undex_daa::model::plate::SMALL_DEFLECTION_LIMIT
-                ));
-            }
-            if let Some(w) = simulate::decay_warning(plate, system.wave.decay_time_s()) {
-                lines.push(format!("warning: {w}"));
-            }
-        }
-        _ => lines.push("rigid plate: no thickness is given, so w_max/h is not computed".into()),
-    }
-    if summary.peak_at_end(solver) {
-        lines.push(format!(
-            "warning: {}",
-            simulate::peak_at_end_warning(summary.peak_time_s)
-        ));
-    }
-    lines
 }
 
 #[cfg(test)]

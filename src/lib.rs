@@ -40,12 +40,14 @@
 //! ## Layers
 //!
 //! Dependencies point one way: [`model`] ← [`schemes`] ← [`simulate`] ← [`harness`] (and its
-//! [`harness::cases`]) ← [`report`] ← the CLI (the binary's `cli.rs`). [`paper`] builds the
+//! [`harness::cases`]) ← [`report`] ← [`commands`] (the commands' bodies) ← the CLI (the
+//! binary's `cli.rs`: parsing, standard output, the terminal, exit statuses). [`paper`] builds the
 //! paper's problems for the harness, the tests and [`bench`](mod@bench); [`scenario`] turns a user's TOML
 //! into model types; [`files`] reads and writes files safely; [`numfmt`] formats numbers for
 //! every layer.
 
 pub mod bench;
+pub mod commands;
 pub mod error;
 pub mod export;
 pub mod files;

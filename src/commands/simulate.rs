@@ -1,0 +1,293 @@
+//! `simulate`: integrate a scenario and stream the CSV `t_s,w_m,v_m_per_s,a_m_per_s2,p_total_pa`
+//! at the plate centre to standard output or a file; with `fluid.model = "retarded"`, the exact
+//! acoustics (retarded Rayleigh integral) instead. The summary (peak, its time, w_max/h, the TNT
+//! load's P0, τ and ψ) and every validity warning go to the console.
+
+use super::Console;
+use crate::export::CsvRows;
+use crate::files::output_file::{OutputFile, Ownership};
+use crate::numfmt::sig;
+use crate::scenario::{Scenario, SetupFor};
+use crate::simulate::{self, RunControl};
+use anyhow::Context;
+use std::io::Write;
+use std::path::Path;
+
+/// `simulate`: rows are streamed to the file (through its temporary sibling) or to stdout as
+/// they are computed; a summary and any warnings go to stderr.
+pub fn simulate(
+    out: &mut dyn Write,
+    scenario: &Path,
+    file: Option<&Path>,
+    console: &dyn Console,
+) -> anyhow::Result<()> {
+    let s = Scenario::load(scenario)?;
+    if s.fluid_model == crate::scenario::FluidModel::Retarded {
+        return retarded(out, &s, file, console);
+    }
+    let (wave, structure, solver) = s.simulation()?;
+    s.check_setup_work(SetupFor::Run)?;
+    super::say_warnings(console, &s.warnings());
+    let system = crate::model::daa1::ModalSystem::of_structure(s.fluid, wave, structure);
+    let system = if s.baffle { system.baffled() } else { system };
+    let named = |e: simulate::SimulationError| {
+        anyhow::Error::new(e).context(scenario.display().to_string())
+    };
+    let checked = simulate::check_run(&system, &solver).map_err(named)?;
+    let steps = checked.steps();
+    // The paper's step rule, Sec. 2.1, for this case (on stderr: stdout is the CSV).
+    let rule = system.paper_step_rule_s();
+    console.say(&format!(
+        "{}: {} modes, {} steps of {} s with {}; the paper's rule Δt ≤ π/(200ω) = {} s for the fundamental mode{}",
+        scenario.display(),
+        system.modes.len(),
+        steps,
+        sig(solver.time_step_s, 4),
+        solver.scheme.name(),
+        sig(rule, 4),
+        if solver.time_step_s <= rule {
+            ""
+        } else {
+            " (this step exceeds it: stable, but coarser than the paper's accuracy rule)"
+        }
+    ));
+    let bar = console.progress(steps, "simulate");
+    let progress = |done: u64, _total: u64| bar.set(done);
+    let control = RunControl {
+        progress: Some(&progress),
+        cancel: Some(crate::files::interrupt::flag()),
+        // The output-to-output stepping runs on one thread, so the core count (cgroup reads:
+        // 50–80 µs of a 2–3 ms run here) is asked only for the step loops that use it.
+        threads: if simulate::at_output_interval(&solver) {
+            1
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        },
+    };
+    let summary = match file {
+        Some(path) => {
+            let mut f = OutputFile::create(path, Ownership::FirstLine(simulate::CSV_HEADER))?;
+            let mut csv = CsvRows::numbers_after_header(&mut f, simulate::CSV_HEADER);
+            let summary = checked
+                .run(&[], control, |row, _| {
+                    csv.numbers(&simulate::csv_numbers(row))
+                })
+                .map_err(named)?;
+            // The bar is cleared before any line is said, so none is left on the terminal.
+            bar.finish();
+            csv.into_inner()
+                .and_then(|w| w.flush())
+                .with_context(|| format!("{}: cannot write", path.display()))?;
+            let target = f.commit()?;
+            console.say(&format!("written to {}", target.display()));
+            summary
+        }
+        None => {
+            let mut csv = CsvRows::numbers_with_header(&mut *out, simulate::CSV_HEADER)
+                .context("writing to standard output")?;
+            let summary = checked
+                .run(&[], control, |row, _| {
+                    csv.numbers(&simulate::csv_numbers(row))
+                })
+                .map_err(named)?;
+            bar.finish();
+            csv.flush().context("writing to standard output")?;
+            summary
+        }
+    };
+    for line in summary_lines(&s, &system, &solver, &summary) {
+        console.say(&line);
+    }
+    Ok(())
+}
+
+/// Most steps of a `fluid.model = "retarded"` run: its history is kept in memory (the output
+/// is written after the run), 40 bytes a step.
+const MAX_RETARDED_STEPS: u64 = 2_000_000;
+/// Most multiply–adds of a `fluid.model = "retarded"` run's convolution (about 10⁹ a second
+/// on one core: a minute and a half).
+const MAX_RETARDED_WORK: u64 = 100_000_000_000;
+
+fn retarded(
+    out: &mut dyn Write,
+    s: &Scenario,
+    file: Option<&Path>,
+    console: &dyn Console,
+) -> anyhow::Result<()> {
+    let (wave, structure, solver) = s.retarded()?;
+    super::say_warnings(console, &s.warnings());
+    let steps = simulate::step_count(solver.time_step_s, solver.duration_s);
+    if steps > MAX_RETARDED_STEPS {
+        anyhow::bail!(
+            "{}: solver.duration / solver.time_step = {steps} steps, more than the {MAX_RETARDED_STEPS} the exact acoustics keeps in memory: raise solver.time_step or shorten solver.duration",
+            s.file.display()
+        );
+    }
+    let system = structure.system(&s.fluid, solver.time_step_s);
+    let work = system.work(steps);
+    if work > MAX_RETARDED_WORK {
+        anyhow::bail!(
+            "{}: the exact acoustics would take {work:.3e} multiply–adds ({steps} steps × {} kernel points × {} mode pairs), more than {MAX_RETARDED_WORK:.0e}: lower structure.modes, raise solver.time_step or shorten solver.duration",
+            s.file.display(),
+            system.kernel.len(),
+            system.probe.len().pow(2)
+        );
+    }
+    let bar = console.progress(steps, "exact acoustics");
+    let history = system.response_with(&wave, steps as usize, solver.cavitation, &|done| {
+        bar.set(done as u64)
+    });
+    bar.finish();
+    let every = solver.output_every.max(1) as usize;
+    let rows = history.iter().step_by(every).map(|x| simulate::Sample {
+        t_s: x.t_s,
+        w_m: x.w_m,
+        v_m_per_s: x.v_m_per_s,
+        a_m_per_s2: x.a_m_per_s2,
+        p_total_pa: x.p_total_pa,
+        p_scattered_pa: x.p_total_pa - 2.0 * wave.pressure_pa(x.t_s),
+    });
+    let mut csv = CsvRows::numbers_after_header(
+        Vec::with_capacity(64 * (history.len() / every + 2)),
+        simulate::CSV_HEADER,
+    );
+    for r in rows {
+        csv.numbers(&simulate::csv_numbers(&r))
+            .expect("writing to memory");
+    }
+    let text = csv.into_string();
+    match file {
+        Some(path) => {
+            // The output file writes the header line itself.
+            let mut f = OutputFile::create(path, Ownership::FirstLine(simulate::CSV_HEADER))?;
+            f.write_all(text.as_bytes())
+                .with_context(|| format!("{}: cannot write", path.display()))?;
+            let target = f.commit()?;
+            console.say(&format!("written to {}", target.display()));
+        }
+        None => {
+            out.write_all(format!("{}\n", simulate::CSV_HEADER).as_bytes())
+                .and_then(|()| out.write_all(text.as_bytes()))
+                .context("writing to standard output")?;
+        }
+    }
+    let (w, t) = history.iter().fold((0.0f64, 0.0), |(w, t), x| {
+        if x.w_m.abs() > w {
+            (x.w_m.abs(), x.t_s)
+        } else {
+            (w, t)
+        }
+    });
+    let what = match &structure {
+        crate::scenario::RetardedStructure::Rigid { size_m, .. } => format!(
+            "the baffled rigid plate ({} m × {} m, plate average)",
+            sig(size_m.0, 4),
+            sig(size_m.1, 4)
+        ),
+        crate::scenario::RetardedStructure::Plate {
+            plate,
+            modes_per_direction,
+        } => format!(
+            "the baffled plate ({} m × {} m, {} modes, centre)",
+            sig(plate.length_x_m, 4),
+            sig(plate.length_y_m, 4),
+            modes_per_direction.pow(2)
+        ),
+    };
+    console.say(&format!(
+        "{}: exact acoustics of {what} (retarded Rayleigh integral), {steps} steps of {} s",
+        s.file.display(),
+        sig(solver.time_step_s, 4)
+    ));
+    console.say(&format!(
+        "peak |w| = {} m at t = {} s (over all {steps} time steps)",
+        sig(w, 4),
+        sig(t, 4)
+    ));
+    if let Some(first) = history.iter().find(|x| x.cavitating) {
+        console.say(&format!(
+            "cavitation first clamped the pressure at t = {} s",
+            sig(first.t_s, 4)
+        ));
+    }
+    if w > 0.0 && t >= (steps as f64 - 0.5) * solver.time_step_s {
+        console.say(&format!("warning: {}", simulate::peak_at_end_warning(t)));
+    }
+    if let crate::scenario::RetardedStructure::Plate { plate, .. } = &structure {
+        if let Some(w) = simulate::decay_warning(plate, wave.decay_time_s()) {
+            console.say(&format!("warning: {w}"));
+        }
+        let ratio = w / plate.thickness_m();
+        console.say(&format!("w_max/h = {}", sig(ratio, 4)));
+        if ratio > crate::model::plate::SMALL_DEFLECTION_LIMIT {
+            console.say(&format!(
+                "warning: w_max/h = {} exceeds {}, the limit of the linear small-deflection theory (Sec. 5.1: results are valid only up to w_max/h ≤ 0.5; beyond it geometric nonlinearity, not modelled, takes over)",
+                sig(ratio, 3),
+                crate::model::plate::SMALL_DEFLECTION_LIMIT
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The run's summary for stderr: peak deflection and its time, w_max/h for a plate, the TNT
+/// load's P0, τ and ψ, and a warning where the result is outside the model's validity.
+fn summary_lines(
+    s: &Scenario,
+    system: &crate::model::daa1::ModalSystem,
+    solver: &simulate::Solver,
+    summary: &simulate::RunSummary,
+) -> Vec<String> {
+    use crate::model::daa1::Structure;
+    let over = format!("over all {} time steps", summary.steps);
+    let mut lines = vec![format!(
+        "peak |w| = {} m at t = {} s ({over})",
+        sig(summary.peak_abs_deflection_m, 4),
+        sig(summary.peak_time_s, 4),
+    )];
+    if let Some(t) = summary.first_cavitation_s {
+        lines.push(format!(
+            "cavitation first clamped the pressure at t = {} s",
+            sig(t, 4)
+        ));
+    }
+    if let Some(tnt) = s.tnt {
+        let w = system.wave;
+        lines.push(format!(
+            "TNT {} kg at {} m (Eq. (2), Reid 1996): P0 = {} MPa, τ = {} s, ψ = ρw·cw·τ/ms = {}",
+            sig(tnt.charge_mass_kg, 4),
+            sig(tnt.standoff_m, 4),
+            sig(w.peak_pressure_pa() / 1e6, 4),
+            sig(-1.0 / w.exponent_per_s(), 4),
+            sig(
+                s.fluid
+                    .fsi_parameter(-1.0 / w.exponent_per_s(), system.areal_mass_kg_per_m2),
+                4
+            )
+        ));
+    }
+    match &s.structure {
+        Some(Structure::Plate { plate, .. }) => {
+            let ratio = summary.peak_abs_deflection_m / plate.thickness_m();
+            lines.push(format!("w_max/h = {}", sig(ratio, 4)));
+            if ratio > crate::model::plate::SMALL_DEFLECTION_LIMIT {
+                lines.push(format!(
+                    "warning: w_max/h = {} exceeds {}, the limit of the linear small-deflection theory (Sec. 5.1: results are valid only up to w_max/h ≤ 0.5; beyond it geometric nonlinearity, not modelled, takes over)",
+                    sig(ratio, 3),
+                    crate::model::plate::SMALL_DEFLECTION_LIMIT
+                ));
+            }
+            if let Some(w) = simulate::decay_warning(plate, system.wave.decay_time_s()) {
+                lines.push(format!("warning: {w}"));
+            }
+        }
+        _ => lines.push("rigid plate: no thickness is given, so w_max/h is not computed".into()),
+    }
+    if summary.peak_at_end(solver) {
+        lines.push(format!(
+            "warning: {}",
+            simulate::peak_at_end_warning(summary.peak_time_s)
+        ));
+    }
+    lines
+}

@@ -1,0 +1,64 @@
+//! `sweep`: a plate's threat map: every charge–standoff point of the scenario's `[sweep]` (TNT
+//! loads, Eq. (2)), written as `sweep.csv` and `sweep.svg` into the output folder.
+
+use super::Console;
+use crate::files::owned_folder;
+use crate::model::plate::{MIN_DECAY_OVER_T0, SMALL_DEFLECTION_LIMIT};
+use crate::numfmt::sig;
+use crate::scenario::{Scenario, SetupFor};
+use crate::sweep::InvalidReason;
+use anyhow::Context;
+use std::path::{Path, PathBuf};
+
+/// Run the map of `scenario` and write it into `dir` (new, empty, or written by `sweep`); say
+/// how many points lie outside the model's validity, and why.
+pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> anyhow::Result<()> {
+    let s = Scenario::load(scenario)?;
+    let (inputs, grid) = s.sweep_inputs()?;
+    s.check_setup_work(SetupFor::Run)?;
+    super::say_warnings(console, &s.warnings());
+    owned_folder::check_folder(dir, owned_folder::SWEEP_MARKER)?;
+    let (charges, standoffs) = (grid.charge_mass_kg.values(), grid.standoff_m.values());
+    let total = charges.len() * standoffs.len();
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let started = std::time::Instant::now();
+    let bar = console.progress(total as u64, "sweep");
+    let points = crate::sweep::run(&inputs, &grid, threads, &|done| bar.set(done as u64))
+        .with_context(|| scenario.display().to_string())?;
+    bar.finish();
+    let title = format!(
+        "w_max/h of {} over TNT charge and standoff",
+        scenario
+            .file_stem()
+            .map_or_else(|| "the plate".into(), |n| n.to_string_lossy().into_owned())
+    );
+    let files = vec![
+        (
+            PathBuf::from("sweep.csv"),
+            crate::sweep::to_csv(&points).into_bytes(),
+        ),
+        (
+            PathBuf::from("sweep.svg"),
+            crate::report::sweep_map::sweep_svg(&points, &charges, &standoffs, &title).into_bytes(),
+        ),
+    ];
+    let w = owned_folder::write_folder(dir, owned_folder::SWEEP_MARKER, "sweep", &files)?;
+    let count = |f: &dyn Fn(InvalidReason) -> bool| {
+        points
+            .iter()
+            .filter(|p| p.invalid_reason.is_some_and(f))
+            .count()
+    };
+    let invalid = count(&|_| true);
+    let large = count(&|r| r.large_deflection());
+    let cavitation = count(&|r| r.cavitation());
+    console.say(&format!(
+        "{}: {total} points ({} charges × {} standoffs) on {threads} threads in {} s; {invalid} outside the model's validity ({large} with w_max/h > {SMALL_DEFLECTION_LIMIT}, {cavitation} with τ/T0 < {MIN_DECAY_OVER_T0}, T0 = 1/(4 f0)); written to {}",
+        scenario.display(),
+        charges.len(),
+        standoffs.len(),
+        sig(started.elapsed().as_secs_f64(), 3),
+        w.folder.display()
+    ));
+    Ok(())
+}
