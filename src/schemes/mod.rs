@@ -9,7 +9,6 @@ pub mod eigen;
 pub mod exact;
 pub mod exact_coupled;
 pub mod exact_rotary;
-pub mod exact_rotary_coupled;
 pub mod nsfd;
 pub mod real;
 pub mod rk4;
@@ -135,12 +134,11 @@ pub enum Stepper {
     Nsfd(nsfd::Nsfd),
     Rk4(rk4::Rk4),
     Exact(exact::Exact),
-    /// The exact integrator of a fluid-coupled system (full exact added-mass matrix).
+    /// The exact integrator of a fluid-coupled system (full exact added-mass matrix), with or
+    /// without rotatory inertia.
     ExactCoupled(exact_coupled::ExactCoupled),
     /// The exact integrator of a plate with rotatory inertia (rotations as states).
     ExactRotary(exact_rotary::ExactRotary),
-    /// Rotatory inertia and the full exact added-mass matrix together.
-    ExactRotaryCoupled(exact_rotary_coupled::ExactRotaryCoupled),
 }
 
 impl Stepper {
@@ -149,10 +147,7 @@ impl Stepper {
             Scheme::Nsfd => Stepper::Nsfd(nsfd::Nsfd::new(system, time_step_s)),
             Scheme::Rk4 => Stepper::Rk4(rk4::Rk4::new(system, time_step_s)),
             Scheme::Exact => match (&system.fluid_coupling, &system.rotary) {
-                (Some(d), Some(r)) => Stepper::ExactRotaryCoupled(
-                    exact_rotary_coupled::ExactRotaryCoupled::new(system, d, r, time_step_s),
-                ),
-                (Some(d), None) => {
+                (Some(d), _) => {
                     Stepper::ExactCoupled(exact_coupled::ExactCoupled::new(system, d, time_step_s))
                 }
                 (None, Some(r)) => {
@@ -172,7 +167,6 @@ impl Stepper {
             Stepper::Exact(s) => s.coefficients_finite(),
             Stepper::ExactCoupled(s) => s.coefficients_finite(),
             Stepper::ExactRotary(s) => s.coefficients_finite(),
-            Stepper::ExactRotaryCoupled(s) => s.coefficients_finite(),
         }
     }
 
@@ -184,7 +178,6 @@ impl Stepper {
             Stepper::Exact(s) => s.step(system, states, t_n_s),
             Stepper::ExactCoupled(s) => s.step(system, states, t_n_s),
             Stepper::ExactRotary(s) => s.step(system, states, t_n_s),
-            Stepper::ExactRotaryCoupled(s) => s.step(system, states, t_n_s),
         }
     }
 
