@@ -19,6 +19,7 @@
 //! | Eqs. (10)–(16), (25a)–(25d): NSFD as printed | [`schemes::nsfd`] |
 //! | RK4; the exact exponential integrator; the eigen-decomposition oracle | [`schemes::rk4`], [`schemes::exact`], [`schemes::eigen`] |
 //! | The blocked, vectorized step loops of NSFD and the exact scheme | [`schemes::blocked`] |
+//! | The run plan: which integrator steps a run, and how | [`schemes::plan`] |
 //! | Beyond the paper: rotatory inertia; the coupled exact added mass, with or without it | [`schemes::exact_rotary`], [`schemes::exact_coupled`] |
 //! | Stability of the explicit schemes (spectral radius of the one-step map) | [`schemes::stability`] |
 //! | Eqs. (26)–(28): Greenspon and improved added mass | [`model::added_mass`] |

@@ -10,6 +10,7 @@ pub mod exact;
 pub mod exact_coupled;
 pub mod exact_rotary;
 pub mod nsfd;
+pub mod plan;
 pub mod real;
 pub mod rk4;
 pub mod stability;

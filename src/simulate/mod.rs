@@ -4,7 +4,7 @@
 //! so that the total pressure is 0 (applied after every step, identically in every scheme).
 
 use crate::model::daa1::ModalSystem;
-use crate::schemes::blocked::Blocked;
+use crate::schemes::plan::{self, PlanRequest, RunPlan};
 use crate::schemes::{ModalStates, Scheme, Stepper};
 
 /// Solver settings.
@@ -387,15 +387,7 @@ fn run_checked(
 ) -> Result<RunSummary, SimulationError> {
     let dt = solver.time_step_s;
     let every = solver.output_every.max(1);
-    let mut stepper = Stepper::new(solver.scheme, system, dt);
-    if !stepper.coefficients_finite() {
-        return Err(SimulationError::NonFinite(crate::model::daa1::NonFinite {
-            quantity: "a step coefficient",
-            mode: "(all)".into(),
-            value: f64::NAN,
-            inputs: "solver.time_step against the plate's frequencies and fluid coupling",
-        }));
-    }
+    let plan = plan::plan(system, &plan_request(solver, !extra_probes.is_empty()))?;
     let mut st = ModalStates::initial(system);
     let mut summary = RunSummary {
         peak_abs_deflection_m: 0.0,
@@ -468,13 +460,8 @@ fn run_checked(
         Ok(s)
     };
     let first = record(Observed::States(&st), 0.0, &mut summary)?;
-    if extra_probes.is_empty() && !solver.cavitation && !at_output_interval(solver) {
-        let blocked = match &stepper {
-            Stepper::Nsfd(s) => Some(Blocked::from_nsfd(system, s)),
-            Stepper::Exact(s) => Some(Blocked::from_exact(system, s)),
-            _ => None,
-        };
-        if let Some(blocked) = blocked {
+    let mut stepper = match plan {
+        RunPlan::Blocked(blocked) => {
             return blocked::run(
                 system,
                 solver,
@@ -487,19 +474,9 @@ fn run_checked(
                 },
             );
         }
-    }
-    if at_output_interval(solver) {
-        // A linear system with a closed-form forcing: step from output to output.
-        if let (true, Stepper::Exact(fine)) = (extra_probes.is_empty(), &stepper) {
-            let coarse = fine.power(every);
-            if !coarse.coefficients_finite() {
-                return Err(coarse_not_finite());
-            }
-            let Stepper::Exact(fine) = stepper else {
-                unreachable!("matched above")
-            };
-            // Both propagators by value: the blocked loops copy them, and they are dropped
-            // before the run (their memory is reused: fewer fresh pages).
+        // Both propagators by value: the blocked loops copy them, and they are dropped before
+        // the run (their memory is reused: fewer fresh pages).
+        RunPlan::BlockedAtOutputInterval { fine, coarse } => {
             return blocked::run_at_output_interval(
                 system,
                 solver,
@@ -514,18 +491,21 @@ fn run_checked(
                 },
             );
         }
-        return run_exact_at_output_interval(
-            system,
-            solver,
-            steps,
-            stepper,
-            st,
-            summary,
-            control,
-            first,
-            |st, t, summary| record(Observed::States(st), t, summary),
-        );
-    }
+        RunPlan::AtOutputInterval { fine, coarse } => {
+            return run_exact_at_output_interval(
+                system,
+                solver,
+                steps,
+                (fine, coarse),
+                st,
+                summary,
+                control,
+                first,
+                |st, t, summary| record(Observed::States(st), t, summary),
+            );
+        }
+        RunPlan::EveryStep(stepper) => stepper,
+    };
     for n in 0..steps {
         let t_n = n as f64 * dt;
         stepper.step(system, &mut st, t_n);
@@ -575,13 +555,22 @@ fn run_checked(
 
 mod blocked;
 
+/// What the run plan of `solver` depends on.
+fn plan_request(solver: &Solver, extra_probes: bool) -> PlanRequest {
+    PlanRequest {
+        scheme: solver.scheme,
+        time_step_s: solver.time_step_s,
+        output_every: solver.output_every.max(1),
+        cavitation: solver.cavitation,
+        extra_probes,
+        exact_output_interval: solver.exact_output_interval,
+    }
+}
+
 /// Whether [`run`] steps the exact scheme from output to output (one e^{M·kΔt} per output,
-/// the peak refined on the Δt grid).
+/// the peak refined on the Δt grid): [`PlanRequest::at_output_interval`].
 pub fn at_output_interval(solver: &Solver) -> bool {
-    solver.scheme == Scheme::Exact
-        && !solver.cavitation
-        && solver.output_every > 1
-        && solver.exact_output_interval
+    plan_request(solver, false).at_output_interval()
 }
 
 /// The centre (probe) deflection Σ φ_k W_k \[m\].
@@ -592,16 +581,6 @@ fn probe_deflection_m(system: &ModalSystem, st: &ModalStates) -> f64 {
         .zip(&st.w_m)
         .map(|(phi, w)| phi * w)
         .sum()
-}
-
-/// The refusal of an output-interval step whose coefficients are not finite.
-fn coarse_not_finite() -> SimulationError {
-    SimulationError::NonFinite(crate::model::daa1::NonFinite {
-        quantity: "an output-interval step coefficient",
-        mode: "(all)".into(),
-        value: f64::NAN,
-        inputs: "solver.time_step × solver.output_every against the plate's frequencies",
-    })
 }
 
 /// The exact scheme without cavitation is a linear system whose forcing is itself a state
@@ -621,7 +600,7 @@ fn run_exact_at_output_interval(
     system: &ModalSystem,
     solver: &Solver,
     steps: u64,
-    mut fine: Stepper,
+    (mut fine, mut coarse): (Stepper, Stepper),
     mut st: ModalStates,
     mut summary: RunSummary,
     control: RunControl,
@@ -631,13 +610,6 @@ fn run_exact_at_output_interval(
     let dt = solver.time_step_s;
     let every = solver.output_every;
     let interval = dt * every as f64;
-    let mut coarse = match &fine {
-        Stepper::Exact(e) => Stepper::Exact(e.power(every)),
-        _ => Stepper::new(Scheme::Exact, system, interval),
-    };
-    if !coarse.coefficients_finite() {
-        return Err(coarse_not_finite());
-    }
     let outputs = steps / every;
     let (mut w_prev, mut v_prev) = (first.w_m, first.v_m_per_s);
     let mut best = w_prev.abs();
