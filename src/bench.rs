@@ -160,28 +160,64 @@ fn time_runs(
     Ok((last.expect("at least one run"), walls))
 }
 
+/// The problem a timing runs and the reference it is measured against.
+#[derive(Debug, Clone, Copy)]
+pub struct Problem<'a> {
+    pub workload: &'a Table5Workload,
+    pub system: &'a ModalSystem,
+    /// The eigen-decomposition solution of `system`.
+    pub eigen: &'a EigenSolution,
+    /// The reference peak deflection over the run \[m\].
+    pub reference_peak_m: f64,
+}
+
+/// Which outputs a timed run writes, and so how it is stepped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outputs {
+    /// Every step (the work-precision runs: the error on every sample).
+    EveryStep,
+    /// One every [`output_every`] steps, the Δt step loop itself timed.
+    Sparse,
+    /// One every [`output_every`] steps, the exact scheme stepping from output to output as
+    /// `simulate` runs it.
+    SparseAtOutputInterval,
+}
+
+/// One timed configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Configuration {
+    pub scheme: Scheme,
+    pub time_step_s: f64,
+    pub duration_s: f64,
+    /// Runs timed (the median and interquartile range are quoted).
+    pub repeats: usize,
+    pub outputs: Outputs,
+    pub threads: usize,
+}
+
 /// Time one configuration and measure its error against the eigen-decomposition solution.
-#[allow(clippy::too_many_arguments)]
-pub fn measure(
-    workload: &Table5Workload,
-    system: &ModalSystem,
-    eig: &EigenSolution,
-    ref_peak: f64,
-    scheme: Scheme,
-    time_step_s: f64,
-    duration_s: f64,
-    repeats: usize,
-    every_step: bool,
-    exact_output_interval: bool,
-    threads: usize,
-) -> Result<TimingRow, SimulationError> {
+pub fn measure(problem: &Problem, c: Configuration) -> Result<TimingRow, SimulationError> {
+    let Problem {
+        workload,
+        system,
+        eigen: eig,
+        reference_peak_m: ref_peak,
+    } = *problem;
+    let Configuration {
+        scheme,
+        time_step_s,
+        duration_s,
+        repeats,
+        outputs,
+        threads,
+    } = c;
     let solver = Solver {
-        exact_output_interval,
+        exact_output_interval: outputs == Outputs::SparseAtOutputInterval,
         scheme,
         time_step_s,
         duration_s,
         cavitation: false,
-        output_every: if every_step {
+        output_every: if outputs == Outputs::EveryStep {
             1
         } else {
             output_every(time_step_s)
@@ -447,55 +483,55 @@ pub fn run(
         let sys = paper.table5_system(w);
         let eig = EigenSolution::new(&sys).expect("non-degenerate");
         let peak = reference_peak(&eig, w.termination_s);
+        let problem = Problem {
+            workload: w,
+            system: &sys,
+            eigen: &eig,
+            reference_peak_m: peak,
+        };
         // One thread, then all of them when there are several (the blocked loops split the
         // mode groups between threads).
         let all = std::thread::available_parallelism().map_or(1, |n| n.get());
         for scheme in [Scheme::Nsfd, Scheme::Exact] {
             for threads in std::iter::once(1).chain((all > 1).then_some(all)) {
                 table5.push(measure(
-                    w,
-                    &sys,
-                    &eig,
-                    peak,
-                    scheme,
-                    paper::TIME_STEP_S,
-                    w.termination_s,
-                    repeats,
-                    false,
-                    false,
-                    threads,
+                    &problem,
+                    Configuration {
+                        scheme,
+                        time_step_s: paper::TIME_STEP_S,
+                        duration_s: w.termination_s,
+                        repeats,
+                        outputs: Outputs::Sparse,
+                        threads,
+                    },
                 )?);
             }
             tick();
         }
         // The exact scheme as `simulate` runs it: from output to output (every 1 µs).
         table5.push(measure(
-            w,
-            &sys,
-            &eig,
-            peak,
-            Scheme::Exact,
-            paper::TIME_STEP_S,
-            w.termination_s,
-            repeats,
-            false,
-            true,
-            1,
+            &problem,
+            Configuration {
+                scheme: Scheme::Exact,
+                time_step_s: paper::TIME_STEP_S,
+                duration_s: w.termination_s,
+                repeats,
+                outputs: Outputs::SparseAtOutputInterval,
+                threads: 1,
+            },
         )?);
         tick();
         let short = RK4_UNSTABLE_STEPS as f64 * paper::TIME_STEP_S;
         table5.push(measure(
-            w,
-            &sys,
-            &eig,
-            peak,
-            Scheme::Rk4,
-            paper::TIME_STEP_S,
-            short,
-            repeats,
-            false,
-            false,
-            1,
+            &problem,
+            Configuration {
+                scheme: Scheme::Rk4,
+                time_step_s: paper::TIME_STEP_S,
+                duration_s: short,
+                repeats,
+                outputs: Outputs::Sparse,
+                threads: 1,
+            },
         )?);
         tick();
     }
@@ -504,52 +540,52 @@ pub fn run(
     let sys = paper.table5_system(w);
     let eig = EigenSolution::new(&sys).expect("non-degenerate");
     let peak = reference_peak(&eig, WORK_PRECISION_DURATION_S);
+    let problem = Problem {
+        workload: w,
+        system: &sys,
+        eigen: &eig,
+        reference_peak_m: peak,
+    };
     let mut wp = Vec::new();
     for dt in [8e-7, 4e-7, 2e-7, 1e-7, 5e-8, 2.5e-8] {
         wp.push(measure(
-            w,
-            &sys,
-            &eig,
-            peak,
-            Scheme::Nsfd,
-            dt,
-            WORK_PRECISION_DURATION_S,
-            repeats,
-            true,
-            false,
-            1,
+            &problem,
+            Configuration {
+                scheme: Scheme::Nsfd,
+                time_step_s: dt,
+                duration_s: WORK_PRECISION_DURATION_S,
+                repeats,
+                outputs: Outputs::EveryStep,
+                threads: 1,
+            },
         )?);
         tick();
     }
     for dt in [2e-6, 1e-6, 5e-7, 2e-7, 1e-7] {
         wp.push(measure(
-            w,
-            &sys,
-            &eig,
-            peak,
-            Scheme::Exact,
-            dt,
-            WORK_PRECISION_DURATION_S,
-            repeats,
-            true,
-            false,
-            1,
+            &problem,
+            Configuration {
+                scheme: Scheme::Exact,
+                time_step_s: dt,
+                duration_s: WORK_PRECISION_DURATION_S,
+                repeats,
+                outputs: Outputs::EveryStep,
+                threads: 1,
+            },
         )?);
         tick();
     }
     for dt in [2e-10, 1e-10] {
         wp.push(measure(
-            w,
-            &sys,
-            &eig,
-            peak,
-            Scheme::Rk4,
-            dt,
-            WORK_PRECISION_DURATION_S,
-            1,
-            true,
-            false,
-            1,
+            &problem,
+            Configuration {
+                scheme: Scheme::Rk4,
+                time_step_s: dt,
+                duration_s: WORK_PRECISION_DURATION_S,
+                repeats: 1,
+                outputs: Outputs::EveryStep,
+                threads: 1,
+            },
         )?);
         tick();
     }
