@@ -55,6 +55,7 @@ pub enum Command {
         /// Also run every case and list its checks.
         #[arg(long)]
         checks: bool,
+        /// Reference folder for --checks (default: ./reference, else the bundled one).
         #[arg(long)]
         reference: Option<PathBuf>,
     },
@@ -62,6 +63,7 @@ pub enum Command {
     Run {
         /// Case name, as `list` prints it.
         case: String,
+        /// Reference folder (default: ./reference, else the bundled one).
         #[arg(long)]
         reference: Option<PathBuf>,
     },
@@ -347,6 +349,25 @@ pub fn execute(cli: Cli) -> anyhow::Result<ExitCode> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_argument_of_every_command_has_a_description_in_help() {
+        use clap::CommandFactory;
+        let cli = Cli::command();
+        let mut missing = Vec::new();
+        for sub in cli.get_subcommands() {
+            if sub.get_about().is_none() {
+                missing.push(sub.get_name().to_string());
+            }
+            for arg in sub.get_arguments() {
+                if arg.get_help().is_none() && !["help", "version"].contains(&arg.get_id().as_str())
+                {
+                    missing.push(format!("{} {}", sub.get_name(), arg.get_id()));
+                }
+            }
+        }
+        assert!(missing.is_empty(), "no description in --help: {missing:?}");
+    }
 
     #[test]
     fn bench_writes_no_file_unless_asked() {

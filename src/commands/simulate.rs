@@ -95,7 +95,18 @@ pub fn simulate(
             summary
         }
     };
-    for line in summary_lines(&s, &system, &solver, &summary) {
+    let plate = match &s.structure {
+        Some(crate::model::daa1::Structure::Plate { plate, .. }) => Some(plate),
+        _ => None,
+    };
+    let peak = Peak {
+        deflection_m: summary.peak_abs_deflection_m,
+        time_s: summary.peak_time_s,
+        steps: summary.steps,
+        first_cavitation_s: summary.first_cavitation_s,
+        at_end: summary.peak_at_end(&solver),
+    };
+    for line in summary_lines(&s, &system.wave, system.areal_mass_kg_per_m2, plate, &peak) {
         console.say(&line);
     }
     Ok(())
@@ -199,76 +210,73 @@ fn retarded(
         s.file.display(),
         sig(solver.time_step_s, 4)
     ));
-    console.say(&format!(
-        "peak |w| = {} m at t = {} s (over all {steps} time steps)",
-        sig(w, 4),
-        sig(t, 4)
-    ));
-    if let Some(first) = history.iter().find(|x| x.cavitating) {
-        console.say(&format!(
-            "cavitation first clamped the pressure at t = {} s",
-            sig(first.t_s, 4)
-        ));
-    }
-    if w > 0.0 && t >= (steps as f64 - 0.5) * solver.time_step_s {
-        console.say(&format!("warning: {}", simulate::peak_at_end_warning(t)));
-    }
-    if let crate::scenario::RetardedStructure::Plate { plate, .. } = &structure {
-        if let Some(w) = simulate::decay_warning(plate, wave.decay_time_s()) {
-            console.say(&format!("warning: {w}"));
-        }
-        let ratio = w / plate.thickness_m();
-        console.say(&format!("w_max/h = {}", sig(ratio, 4)));
-        if ratio > crate::model::plate::SMALL_DEFLECTION_LIMIT {
-            console.say(&format!(
-                "warning: w_max/h = {} exceeds {}, the limit of the linear small-deflection theory (Sec. 5.1: results are valid only up to w_max/h ≤ 0.5; beyond it geometric nonlinearity, not modelled, takes over)",
-                sig(ratio, 3),
-                crate::model::plate::SMALL_DEFLECTION_LIMIT
-            ));
-        }
+    let ms = match &structure {
+        crate::scenario::RetardedStructure::Rigid { rigid, .. } => rigid.areal_mass_kg_per_m2,
+        crate::scenario::RetardedStructure::Plate { plate, .. } => plate.areal_mass_kg_per_m2(),
+    };
+    let plate = match &structure {
+        crate::scenario::RetardedStructure::Plate { plate, .. } => Some(plate),
+        crate::scenario::RetardedStructure::Rigid { .. } => None,
+    };
+    let peak = Peak {
+        deflection_m: w,
+        time_s: t,
+        steps,
+        first_cavitation_s: history.iter().find(|x| x.cavitating).map(|x| x.t_s),
+        at_end: w > 0.0 && t >= (steps as f64 - 0.5) * solver.time_step_s,
+    };
+    for line in summary_lines(s, &wave, ms, plate, &peak) {
+        console.say(&line);
     }
     Ok(())
 }
 
-/// The run's summary for stderr: peak deflection and its time, w_max/h for a plate, the TNT
-/// load's P0, τ and ψ, and a warning where the result is outside the model's validity.
+/// The peak of a run, as its summary reports it.
+struct Peak {
+    deflection_m: f64,
+    time_s: f64,
+    steps: u64,
+    first_cavitation_s: Option<f64>,
+    /// Whether the peak is at the run's last step (the run may have stopped before it).
+    at_end: bool,
+}
+
+/// The run's summary for stderr, for DAA1 and the exact acoustics alike: the peak deflection
+/// and its time, the first cavitation, the TNT load's P0, τ and ψ, w_max/h for a plate, and a
+/// warning where the result is outside the model's validity.
 fn summary_lines(
     s: &Scenario,
-    system: &crate::model::daa1::ModalSystem,
-    solver: &simulate::Solver,
-    summary: &simulate::RunSummary,
+    wave: &crate::model::incident::IncidentWave,
+    areal_mass_kg_per_m2: f64,
+    plate: Option<&crate::model::plate::Plate>,
+    peak: &Peak,
 ) -> Vec<String> {
-    use crate::model::daa1::Structure;
-    let over = format!("over all {} time steps", summary.steps);
     let mut lines = vec![format!(
-        "peak |w| = {} m at t = {} s ({over})",
-        sig(summary.peak_abs_deflection_m, 4),
-        sig(summary.peak_time_s, 4),
+        "peak |w| = {} m at t = {} s (over all {} time steps)",
+        sig(peak.deflection_m, 4),
+        sig(peak.time_s, 4),
+        peak.steps
     )];
-    if let Some(t) = summary.first_cavitation_s {
+    if let Some(t) = peak.first_cavitation_s {
         lines.push(format!(
             "cavitation first clamped the pressure at t = {} s",
             sig(t, 4)
         ));
     }
     if let Some(tnt) = s.tnt {
-        let w = system.wave;
+        let tau = -1.0 / wave.exponent_per_s();
         lines.push(format!(
             "TNT {} kg at {} m (Eq. (2), Reid 1996): P0 = {} MPa, τ = {} s, ψ = ρw·cw·τ/ms = {}",
             sig(tnt.charge_mass_kg, 4),
             sig(tnt.standoff_m, 4),
-            sig(w.peak_pressure_pa() / 1e6, 4),
-            sig(-1.0 / w.exponent_per_s(), 4),
-            sig(
-                s.fluid
-                    .fsi_parameter(-1.0 / w.exponent_per_s(), system.areal_mass_kg_per_m2),
-                4
-            )
+            sig(wave.peak_pressure_pa() / 1e6, 4),
+            sig(tau, 4),
+            sig(s.fluid.fsi_parameter(tau, areal_mass_kg_per_m2), 4)
         ));
     }
-    match &s.structure {
-        Some(Structure::Plate { plate, .. }) => {
-            let ratio = summary.peak_abs_deflection_m / plate.thickness_m();
+    match plate {
+        Some(plate) => {
+            let ratio = peak.deflection_m / plate.thickness_m();
             lines.push(format!("w_max/h = {}", sig(ratio, 4)));
             if ratio > crate::model::plate::SMALL_DEFLECTION_LIMIT {
                 lines.push(format!(
@@ -277,16 +285,16 @@ fn summary_lines(
                     crate::model::plate::SMALL_DEFLECTION_LIMIT
                 ));
             }
-            if let Some(w) = simulate::decay_warning(plate, system.wave.decay_time_s()) {
+            if let Some(w) = simulate::decay_warning(plate, wave.decay_time_s()) {
                 lines.push(format!("warning: {w}"));
             }
         }
-        _ => lines.push("rigid plate: no thickness is given, so w_max/h is not computed".into()),
+        None => lines.push("rigid plate: no thickness is given, so w_max/h is not computed".into()),
     }
-    if summary.peak_at_end(solver) {
+    if peak.at_end {
         lines.push(format!(
             "warning: {}",
-            simulate::peak_at_end_warning(summary.peak_time_s)
+            simulate::peak_at_end_warning(peak.time_s)
         ));
     }
     lines

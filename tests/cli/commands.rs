@@ -702,6 +702,26 @@ fn simulate_runs_the_exact_acoustics_of_the_baffled_plate() {
         "{err}"
     );
     assert!(err.contains("w_max/h = "), "{err}");
+    // Issue 28: a TNT load's P0, τ and ψ are said as for a DAA1 run, and no progress-bar line
+    // is left before the summary.
+    let tnt = retarded.replace(
+        "kind = \"step\"\npeak_pressure = 2.5e6\n",
+        "kind = \"tnt\"\ncharge_mass = 10.0\nstandoff = 20.0\n",
+    );
+    assert_ne!(tnt, retarded);
+    let tnt_out = bin()
+        .arg("simulate")
+        .arg(scenario(dir.path(), "tnt.toml", &tnt))
+        .output()
+        .unwrap();
+    let tnt_err = String::from_utf8_lossy(&tnt_out.stderr);
+    assert_eq!(tnt_out.status.code(), Some(0), "{tnt_err}");
+    assert!(
+        tnt_err.contains("TNT 10.00 kg at 20.00 m (Eq. (2), Reid 1996): P0 = ")
+            && tnt_err.contains(", τ = ")
+            && tnt_err.contains("ψ = ρw·cw·τ/ms = "),
+        "{tnt_err}"
+    );
     // The added mass of the DAA1 scenario is not used, and the user is told so.
     assert!(err.contains("structure.added_mass"), "{err}");
     let text = String::from_utf8_lossy(&out.stdout);
