@@ -103,6 +103,22 @@ fn text(x: f64, y: f64, anchor: &str, size: u32, body: &str) -> String {
     )
 }
 
+/// The plot frame of the map, (left, right, top, bottom) \[px\].
+pub fn plot_frame() -> (f64, f64, f64, f64) {
+    (LEFT, WIDTH - RIGHT, TOP, HEIGHT - BOTTOM)
+}
+
+/// Where a start-anchored label of `body` at font `size`, wanted at (x, baseline y), goes so that
+/// its box lies inside `frame` (a digit of sans-serif is 0.64 em wide; 0.65 em is assumed).
+fn inside_frame(x: f64, y: f64, body: &str, size: u32, frame: (f64, f64, f64, f64)) -> (f64, f64) {
+    let width = body.chars().count() as f64 * 0.65 * size as f64;
+    let height = size as f64;
+    (
+        x.min(frame.1 - 2.0 - width).max(frame.0 + 2.0),
+        y.max(frame.2 + height + 1.0).min(frame.3 - 3.0),
+    )
+}
+
 /// The map of `points` (charge-major, as [`crate::sweep::run`] returns them) over the grid
 /// `charges` × `standoffs`.
 pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], title: &str) -> String {
@@ -220,13 +236,9 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
                 "stroke=\"#1565c0\" stroke-width=\"1\" stroke-dasharray=\"5,4\"",
             ));
             let (lx, ly) = line[line.len() * 5 / 6];
-            s.push_str(&text(
-                lx + 3.0,
-                ly - 3.0,
-                "start",
-                10,
-                &format!("S.F. {}", sig(sf, 2)),
-            ));
+            let label = format!("S.F. {}", sig(sf, 2));
+            let (lx, ly) = inside_frame(lx + 3.0, ly - 3.0, &label, 10, plot_frame());
+            s.push_str(&text(lx, ly, "start", 10, &label));
         }
     }
     // w_max/h iso-lines.
@@ -245,13 +257,15 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
             s.push_str(&polyline(seg, style));
         }
         let [(ax, ay), (bx, by)] = segments[segments.len() / 2];
-        s.push_str(&text(
+        let label = sig(level, 2);
+        let (lx, ly) = inside_frame(
             (ax + bx) / 2.0 + 3.0,
             (ay + by) / 2.0 - 3.0,
-            "start",
+            &label,
             11,
-            &sig(level, 2),
-        ));
+            plot_frame(),
+        );
+        s.push_str(&text(lx, ly, "start", 11, &label));
     }
     // Legend.
     let lx = px1 + 16.0;

@@ -36,6 +36,108 @@ impl Rendered {
     }
 }
 
+impl Rendered {
+    /// The pairs of texts whose boxes overlap (by more than a pixel both ways): a label over
+    /// another label cannot be read.
+    pub fn texts_over_each_other(&self) -> Vec<String> {
+        let mut pairs = Vec::new();
+        for (i, (ta, a)) in self.texts.iter().enumerate() {
+            for (tb, b) in &self.texts[i + 1..] {
+                let dx = a.right().min(b.right()) - a.left().max(b.left());
+                let dy = a.bottom().min(b.bottom()) - a.top().max(b.top());
+                if dx > 1.0 && dy > 1.0 {
+                    pairs.push(format!("\"{ta}\" over \"{tb}\""));
+                }
+            }
+        }
+        pairs
+    }
+
+    /// The tick labels (texts that are numbers) grouped by axis, with each group's count. The
+    /// labels of one y axis share their right edge, values rising upwards; where the values
+    /// fall back or the spacing changes, the next panel's axis begins. The labels of one x axis, among the numbers of
+    /// no y axis, sit on one line with values rising to the right. A lone number (a contour
+    /// label) forms no group.
+    pub fn tick_groups(&self) -> Vec<(String, usize)> {
+        let numbers: Vec<(f64, usvg::Rect)> = self
+            .texts
+            .iter()
+            .filter_map(|(t, b)| Some((t.trim().replace('−', "-").parse::<f64>().ok()?, *b)))
+            .collect();
+        /// Runs of rising values along lines: `key` names the line of a text, `along` its place
+        /// on the line, `rising` the sign of the value's rise with `along`. Returns each run of
+        /// two or more: (line key, the indices of its texts).
+        fn runs(
+            numbers: &[(f64, usvg::Rect)],
+            members: &[usize],
+            key: impl Fn(&usvg::Rect) -> f32,
+            along: impl Fn(&usvg::Rect) -> f32,
+            rising: f64,
+        ) -> Vec<(f32, Vec<usize>)> {
+            let mut lines: Vec<(f32, Vec<usize>)> = Vec::new();
+            for &i in members {
+                let k = key(&numbers[i].1);
+                match lines.iter_mut().find(|(lk, _)| (lk - k).abs() < 1.0) {
+                    Some((_, m)) => m.push(i),
+                    None => lines.push((k, vec![i])),
+                }
+            }
+            let mut out = Vec::new();
+            for (k, mut m) in lines {
+                m.sort_by(|&a, &b| along(&numbers[a].1).total_cmp(&along(&numbers[b].1)));
+                let mut run = vec![m[0]];
+                let place = |i: usize| along(&numbers[i].1);
+                for w in m.windows(2) {
+                    // Ticks of one axis are evenly spaced: a different gap starts a new axis.
+                    let even = run.len() < 2 || {
+                        let last = run[run.len() - 1];
+                        let before = run[run.len() - 2];
+                        ((place(w[1]) - place(last)) - (place(last) - place(before))).abs() < 3.0
+                    };
+                    if even && (numbers[w[1]].0 - numbers[w[0]].0) * rising > 0.0 {
+                        run.push(w[1]);
+                    } else {
+                        if run.len() >= 2 {
+                            out.push((k, std::mem::take(&mut run)));
+                        }
+                        run = vec![w[1]];
+                    }
+                }
+                if run.len() >= 2 {
+                    out.push((k, run));
+                }
+            }
+            out
+        }
+        let all: Vec<usize> = (0..numbers.len()).collect();
+        let y_axes = runs(
+            &numbers,
+            &all,
+            |r| r.right(),
+            |r| (r.top() + r.bottom()) / 2.0,
+            -1.0,
+        );
+        let on_y: Vec<usize> = y_axes.iter().flat_map(|(_, m)| m.clone()).collect();
+        let rest: Vec<usize> = all.into_iter().filter(|i| !on_y.contains(i)).collect();
+        let x_axes = runs(
+            &numbers,
+            &rest,
+            |r| (r.top() + r.bottom()) / 2.0,
+            |r| (r.left() + r.right()) / 2.0,
+            1.0,
+        );
+        y_axes
+            .iter()
+            .map(|(k, m)| (format!("y axis at x = {k:.0}"), m.len()))
+            .chain(
+                x_axes
+                    .iter()
+                    .map(|(k, m)| (format!("x axis at y = {k:.0}"), m.len())),
+            )
+            .collect()
+    }
+}
+
 fn texts_in(group: &usvg::Group, out: &mut Vec<(String, usvg::Rect)>) {
     for node in group.children() {
         match node {
@@ -140,6 +242,26 @@ fn every_figure_renders_to_png_with_ink_and_data() {
                 shown.size.0,
                 shown.size.1
             );
+            let over = shown.texts_over_each_other();
+            assert!(
+                over.is_empty(),
+                "{}: texts over each other: {over:?}",
+                f.file_name
+            );
+            let ticks = shown.tick_groups();
+            let few: Vec<_> = ticks.iter().filter(|(_, n)| *n < 3).collect();
+            assert!(
+                few.is_empty() && ticks.len() >= 2 * f.panels.len(),
+                "{}: every axis needs three labelled ticks or more; tick groups {ticks:?}",
+                f.file_name
+            );
+            for p in &f.panels {
+                assert!(
+                    !p.title.trim().is_empty(),
+                    "{}: a panel without a title",
+                    f.file_name
+                );
+            }
             let ink = shown.ink;
             assert!(
                 ink > 0.01 && ink < 0.6,
@@ -162,6 +284,16 @@ fn every_figure_renders_to_png_with_ink_and_data() {
         outside.is_empty(),
         "timing figure: text outside the canvas: {outside:?}"
     );
+    let over = shown.texts_over_each_other();
+    assert!(
+        over.is_empty(),
+        "timing figure: texts over each other: {over:?}"
+    );
+    let ticks = shown.tick_groups();
+    assert!(
+        ticks.iter().all(|(_, n)| *n >= 3) && ticks.len() >= 4,
+        "timing figure: every axis needs three labelled ticks or more; tick groups {ticks:?}"
+    );
     assert_eq!(rendered, 14, "every figure of the report");
 }
 
@@ -182,6 +314,29 @@ fn the_sweep_map_renders_to_png() {
     assert!(
         outside.is_empty(),
         "sweep map: text outside the canvas: {outside:?}"
+    );
+    let over = shown.texts_over_each_other();
+    assert!(
+        over.is_empty(),
+        "sweep map: texts over each other: {over:?}"
+    );
+    // The contour labels drawn in the plot stay inside its frame.
+    let (left, right, top, bottom) = undex_daa::report::sweep_map::plot_frame();
+    let (left, right, top, bottom) = (left as f32, right as f32, top as f32, bottom as f32);
+    let crossing: Vec<&String> = shown
+        .texts
+        .iter()
+        .filter(|(_, b)| {
+            let (cx, cy) = ((b.left() + b.right()) / 2.0, (b.top() + b.bottom()) / 2.0);
+            let centre_inside = cx > left && cx < right && cy > top && cy < bottom;
+            centre_inside
+                && (b.left() < left || b.right() > right || b.top() < top || b.bottom() > bottom)
+        })
+        .map(|(t, _)| t)
+        .collect();
+    assert!(
+        crossing.is_empty(),
+        "sweep map: labels across the plot frame: {crossing:?}"
     );
 }
 

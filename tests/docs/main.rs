@@ -213,3 +213,38 @@ fn the_runs_are_cancelled_through_their_run_control_only() {
         .collect();
     assert!(readers.is_empty(), "read the signal flag: {readers:?}");
 }
+
+/// What the README shows from the report (between `<!-- from report/VALIDATION.md -->` and
+/// its end marker) is in the report, line for line: a model change that moves the report
+/// cannot leave the README quoting old numbers.
+#[test]
+fn what_the_readme_quotes_from_the_report_is_in_the_report() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let report = std::fs::read_to_string(root().join("report/VALIDATION.md")).unwrap();
+    let report_lines: std::collections::HashSet<&str> = report.lines().collect();
+    let mut quoted = 0;
+    let mut inside = false;
+    let mut missing = Vec::new();
+    for line in readme.lines() {
+        if line.starts_with("<!-- from report/VALIDATION.md -->") {
+            inside = true;
+        } else if line.starts_with("<!-- end: from report/VALIDATION.md -->") {
+            inside = false;
+        } else if inside && !line.trim().is_empty() {
+            quoted += 1;
+            if !report_lines.contains(line) {
+                missing.push(line);
+            }
+        }
+    }
+    assert!(
+        !inside,
+        "README: a quote from the report without its end marker"
+    );
+    assert!(quoted > 0, "README quotes nothing from the report");
+    assert!(
+        missing.is_empty(),
+        "README lines quoted from report/VALIDATION.md that the report no longer has (regenerate the report, then copy them again):\n{}",
+        missing.join("\n")
+    );
+}

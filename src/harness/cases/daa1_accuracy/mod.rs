@@ -265,6 +265,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         plates::PlateConfiguration {
             label: "steel plate under the step load (Sec. 3.2)",
             short: "steel",
+            short_title: "Steel, step 2.5 MPa",
             plate: paper_data.steel_plate(paper::THICK_SIDE_M),
             wave: paper::steel_step_wave(),
             duration_s: 1e-3,
@@ -274,6 +275,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         plates::PlateConfiguration {
             label: "CFRP plate under the exponential wave (Sec. 3.3)",
             short: "CFRP",
+            short_title: "CFRP, exponential wave",
             plate: paper_data.cfrp_plate(
                 paper::THICK_SIDE_M,
                 crate::model::readings::CfrpStacking::default(),

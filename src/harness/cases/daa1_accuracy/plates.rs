@@ -45,6 +45,8 @@ pub struct PlateConfiguration {
     pub label: &'static str,
     /// "steel" (check names).
     pub short: &'static str,
+    /// "Steel, step 2.5 MPa" (figure titles: which plate and load).
+    pub short_title: &'static str,
     pub plate: Plate,
     pub wave: IncidentWave,
     pub duration_s: f64,
@@ -275,6 +277,33 @@ pub fn plate_section(
     for (label, h) in &histories {
         p_series.push(history_series(label, h, |s| s.p_total_pa / 1e6));
     }
+    // What the top panels cannot show (the DAA1 curves lie within a line width of each
+    // other): each baffled DAA1 model minus exact acoustics, the exact zero line first so that
+    // every model keeps its colour.
+    let difference_series =
+        |exact: &Curve, f: &dyn Fn(&crate::simulate::Sample) -> f64, scale: f64| {
+            let mut series = vec![Series {
+                label: "exact acoustics, baffled (zero)".into(),
+                points: vec![(0.0, 0.0), (config.duration_s * 1e3, 0.0)],
+                markers: false,
+                point_labels: Vec::new(),
+            }];
+            for (label, h) in histories.iter().filter(|(l, _)| *l != isolated_label) {
+                series.push(Series {
+                    label: label.to_string(),
+                    points: h
+                        .samples
+                        .iter()
+                        .map(|s| (s.t_s * 1e3, (f(s) - exact.at(s.t_s)) * scale))
+                        .collect(),
+                    markers: false,
+                    point_labels: Vec::new(),
+                });
+            }
+            series
+        };
+    let w_difference = difference_series(&exact_w, &|s| s.w_m, 1e6);
+    let p_difference = difference_series(&exact_p, &|s| s.p_total_pa, 1e-6);
     let figure = Figure::new(
         config.figure_file,
         &format!(
@@ -283,16 +312,28 @@ pub fn plate_section(
         ),
         vec![
             Panel {
-                title: "centre deflection".into(),
+                title: format!("{}: centre deflection", config.short_title),
                 x_label: "t [ms]".into(),
                 y_label: "w [mm]".into(),
                 series: w_series,
             },
             Panel {
-                title: "total pressure at the centre (modal sum)".into(),
+                title: format!("{}: total pressure at the centre", config.short_title),
                 x_label: "t [ms]".into(),
                 y_label: "p [MPa]".into(),
                 series: p_series,
+            },
+            Panel {
+                title: format!("{}: deflection, DAA1 − exact", config.short_title),
+                x_label: "t [ms]".into(),
+                y_label: "Δw [µm]".into(),
+                series: w_difference,
+            },
+            Panel {
+                title: format!("{}: pressure, DAA1 − exact", config.short_title),
+                x_label: "t [ms]".into(),
+                y_label: "Δp [MPa]".into(),
+                series: p_difference,
             },
         ],
         2,

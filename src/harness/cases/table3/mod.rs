@@ -424,60 +424,93 @@ fn row_checks(checks: &mut CheckList, row: &Row, ours: &[f64; 3], lamina: &[f64;
     recomputed
 }
 
-/// Table 3 in the paper's own layout, our values beside the printed ones.
-fn layout_table() -> Table {
-    Table::new(&[
-        "Material",
-        "a/h",
-        "Mode",
-        "in air: paper [Hz]",
-        "ours [Hz]",
-        "numerical [Hz]",
-        "Discrep.¹ paper [%]",
-        "recomputed [%]",
-        "ours vs num. [%]",
-        "in water: numerical [Hz]",
-        "original² paper [Hz]",
-        "ours [Hz]",
-        "improved³ paper [Hz]",
-        "ours [Hz]",
-        "Discrep. original paper [%]",
-        "recomputed [%]",
-        "Discrep. improved paper [%]",
-        "recomputed [%]",
-    ])
+/// Table 3 as three tables a reader can take in (the paper's 18 columns side by side are too
+/// wide to read): the analytical frequencies, printed and ours; the in-air column against
+/// LS-DYNA/USA; the in-water columns against LS-DYNA/USA.
+struct Layout {
+    frequencies: Table,
+    in_air: Table,
+    in_water: Table,
 }
 
-fn layout_row(row: &Row, ours: &[f64; 3], recomputed: &[f64; 3]) -> Vec<String> {
-    let ours_vs = |k: usize, numerical: f64| (ours[k] - numerical) / ours[k] * 100.0;
-    vec![
-        row.material.clone(),
-        row.a_over_h.clone(),
-        format!("[{},{}]", row.mode.m, row.mode.n),
-        row.air.as_printed(),
-        format!("{:.1}", ours[0]),
-        row.air_numerical.as_printed(),
-        row.discrep_air.as_printed(),
-        format!("{:.2}", recomputed[0]),
-        format!("{:.1}", ours_vs(0, row.air_numerical.value)),
-        row.water_numerical.as_printed(),
-        row.water_original.as_printed(),
-        format!("{:.1}", ours[1]),
-        row.water_improved.as_printed(),
-        format!("{:.1}", ours[2]),
-        row.discrep_original.as_printed(),
-        format!(
-            "{:.1} ({:.1})",
-            recomputed[1],
-            ours_vs(1, row.water_numerical.value)
-        ),
-        row.discrep_improved.as_printed(),
-        format!(
-            "{:.1} ({:.1})",
-            recomputed[2],
-            ours_vs(2, row.water_numerical.value)
-        ),
-    ]
+fn layout_tables() -> Layout {
+    let keys = ["Material", "a/h", "Mode"];
+    let with_keys = |rest: &[&str]| {
+        let mut columns = keys.to_vec();
+        columns.extend_from_slice(rest);
+        Table::new(&columns)
+    };
+    Layout {
+        frequencies: with_keys(&[
+            "in air: paper [Hz]",
+            "ours [Hz]",
+            "in water, original²: paper [Hz]",
+            "ours [Hz]",
+            "in water, improved³: paper [Hz]",
+            "ours [Hz]",
+        ]),
+        in_air: with_keys(&[
+            "in air: LS-DYNA/USA [Hz]",
+            "Discrep.¹ paper [%]",
+            "recomputed [%]",
+            "ours vs LS-DYNA/USA [%]",
+        ]),
+        in_water: with_keys(&[
+            "in water: LS-DYNA/USA [Hz]",
+            "Discrep. original paper [%]",
+            "recomputed (ours) [%]",
+            "Discrep. improved paper [%]",
+            "recomputed (ours) [%]",
+        ]),
+    }
+}
+
+impl Layout {
+    fn row(&mut self, row: &Row, ours: &[f64; 3], recomputed: &[f64; 3]) {
+        let ours_vs = |k: usize, numerical: f64| (ours[k] - numerical) / ours[k] * 100.0;
+        let keys = || {
+            vec![
+                row.material.clone(),
+                row.a_over_h.clone(),
+                format!("[{},{}]", row.mode.m, row.mode.n),
+            ]
+        };
+        let mut frequencies = keys();
+        frequencies.extend([
+            row.air.as_printed(),
+            format!("{:.1}", ours[0]),
+            row.water_original.as_printed(),
+            format!("{:.1}", ours[1]),
+            row.water_improved.as_printed(),
+            format!("{:.1}", ours[2]),
+        ]);
+        self.frequencies.row(frequencies);
+        let mut in_air = keys();
+        in_air.extend([
+            row.air_numerical.as_printed(),
+            row.discrep_air.as_printed(),
+            format!("{:.2}", recomputed[0]),
+            format!("{:.1}", ours_vs(0, row.air_numerical.value)),
+        ]);
+        self.in_air.row(in_air);
+        let mut in_water = keys();
+        in_water.extend([
+            row.water_numerical.as_printed(),
+            row.discrep_original.as_printed(),
+            format!(
+                "{:.1} ({:.1})",
+                recomputed[1],
+                ours_vs(1, row.water_numerical.value)
+            ),
+            row.discrep_improved.as_printed(),
+            format!(
+                "{:.1} ({:.1})",
+                recomputed[2],
+                ours_vs(2, row.water_numerical.value)
+            ),
+        ]);
+        self.in_water.row(in_water);
+    }
 }
 
 /// The claims of the prose about Table 3.
@@ -629,7 +662,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         );
     }
 
-    let mut layout = layout_table();
+    let mut layout = layout_tables();
     for row in &rows {
         let plate = plates.of(row, CfrpStacking::default(), Reading::default())?;
         let ours = frequencies(&plate, &Fluid::SEA_WATER, row.mode);
@@ -644,7 +677,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             [0.0; 3]
         };
         let recomputed = row_checks(&mut checks, row, &ours, &lamina);
-        layout.row(layout_row(row, &ours, &recomputed));
+        layout.row(row, &ours, &recomputed);
     }
     claim_checks(&mut checks, &rows, &plates, &paper)?;
     let stated_gap = Prose::load(store)?.get("cfrp_added_mass_gap_11")?;
@@ -664,7 +697,12 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             Section::new(
                 "Table 3 in the paper's layout",
                 vec![
-                    Block::Table(layout),
+                    Block::Text("The analytical frequencies, as printed and ours:\n\n".into()),
+                    Block::Table(layout.frequencies),
+                    Block::Text("\nIn air, against LS-DYNA/USA (DAA1):\n\n".into()),
+                    Block::Table(layout.in_air),
+                    Block::Text("\nIn water, against LS-DYNA/USA (DAA1):\n\n".into()),
+                    Block::Table(layout.in_water),
                     Block::Text(
                         "\n¹ (Analytical − Numerical)/Analytical × 100 %. ² Greenspon Eq. (26). ³ Improved Eq. (28), J = 6. \
                          \"recomputed\" uses the paper's printed frequencies; the value in parentheses uses ours.\n"
