@@ -276,9 +276,10 @@ mod tests {
         }
     }
 
-    /// Against an independent integration of the same ODE ż = A z (classical RK4 at a step a
-    /// thousand times finer, no matrix exponential): the integrator's exponential and its
-    /// packing of the states agree to 1e-8 of the largest state after 200 µs.
+    /// Against an independent integration of the same ODE ż = A z (classical RK4 at a step 250
+    /// times finer, 4 ns, no matrix exponential): the integrator's exponential and its packing
+    /// of the states agree to 1e-10 of the largest state after 200 µs (measured: 1.5e-13 plain,
+    /// 5.9e-12 with rotary inertia, RK4's own error).
     #[test]
     fn the_coupled_integrator_is_rk4_on_the_same_matrix_at_a_fine_step() {
         for rotary in [false, true] {
@@ -294,8 +295,8 @@ mod tests {
                     .into_iter()
                     .chain([system.wave.pressure_pa(0.0)]),
             );
-            let h = 1e-9;
-            for _ in 0..200_000 {
+            let h = 4e-9;
+            for _ in 0..50_000 {
                 let k1 = &a * &z;
                 let k2 = &a * (&z + &k1 * (h / 2.0));
                 let k3 = &a * (&z + &k2 * (h / 2.0));
@@ -304,8 +305,8 @@ mod tests {
             }
             let gap = rel_gap(&exact, &z.as_slice()[..s * n]);
             assert!(
-                gap < 1e-8,
-                "rotary inertia {rotary}: exact and fine RK4 differ by {gap:e} of the largest state (bound 1e-8)"
+                gap < 1e-10,
+                "rotary inertia {rotary}: exact and fine RK4 differ by {gap:e} of the largest state (bound 1e-10)"
             );
         }
     }
