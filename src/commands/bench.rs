@@ -4,7 +4,6 @@
 use super::Console;
 use crate::files::owned_folder;
 use crate::report::timing;
-use anyhow::Context;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -44,6 +43,5 @@ pub fn bench(
     } else {
         md
     };
-    out.write_all(text.as_bytes())
-        .context("writing to standard output")
+    super::print(out, &text)
 }

@@ -36,6 +36,13 @@ pub enum Outcome {
     NotAsExpected,
 }
 
+/// Write `text` to the command's standard output.
+fn print(out: &mut dyn std::io::Write, text: &str) -> anyhow::Result<()> {
+    use anyhow::Context;
+    out.write_all(text.as_bytes())
+        .context("writing to standard output")
+}
+
 /// Each warning as a line "warning: …".
 fn say_warnings(console: &dyn Console, warnings: &[String]) {
     for w in warnings {

@@ -7,7 +7,6 @@ use crate::model::plate::mode_frequencies;
 use crate::model::wet_modes::coupled_wet_modes;
 use crate::numfmt::sig;
 use crate::scenario::{Scenario, SetupFor};
-use anyhow::Context;
 use std::io::Write;
 use std::path::Path;
 
@@ -96,8 +95,7 @@ pub fn modes(
             }),
         )
     };
-    out.write_all(text.as_bytes())
-        .context("writing to standard output")
+    super::print(out, &text)
 }
 
 #[cfg(test)]

@@ -177,9 +177,7 @@ fn retarded(
             console.say(&format!("written to {}", target.display()));
         }
         None => {
-            out.write_all(format!("{}\n", simulate::CSV_HEADER).as_bytes())
-                .and_then(|()| out.write_all(text.as_bytes()))
-                .context("writing to standard output")?;
+            super::print(out, &format!("{}\n{text}", simulate::CSV_HEADER))?;
         }
     }
     let (w, t) = history.iter().fold((0.0f64, 0.0), |(w, t), x| {
@@ -210,13 +208,13 @@ fn retarded(
         s.file.display(),
         sig(solver.time_step_s, 4)
     ));
-    let ms = match &structure {
-        crate::scenario::RetardedStructure::Rigid { rigid, .. } => rigid.areal_mass_kg_per_m2,
-        crate::scenario::RetardedStructure::Plate { plate, .. } => plate.areal_mass_kg_per_m2(),
-    };
-    let plate = match &structure {
-        crate::scenario::RetardedStructure::Plate { plate, .. } => Some(plate),
-        crate::scenario::RetardedStructure::Rigid { .. } => None,
+    let (ms, plate) = match &structure {
+        crate::scenario::RetardedStructure::Rigid { rigid, .. } => {
+            (rigid.areal_mass_kg_per_m2, None)
+        }
+        crate::scenario::RetardedStructure::Plate { plate, .. } => {
+            (plate.areal_mass_kg_per_m2(), Some(plate))
+        }
     };
     let peak = Peak {
         deflection_m: w,

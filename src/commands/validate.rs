@@ -1,12 +1,11 @@
 //! `validate` (every case, the report written), `list` (the cases, optionally their checks) and
 //! `run` (one case, its checks as a table).
 
-use super::{Console, Outcome};
+use super::{Console, Outcome, print};
 use crate::files::owned_folder;
 use crate::harness::{self, CaseOutput};
 use crate::numfmt::sig;
 use crate::reference::ReferenceStore;
-use anyhow::Context;
 use std::io::Write;
 use std::path::Path;
 
@@ -22,11 +21,6 @@ fn outcome(outputs: &[CaseOutput]) -> Outcome {
     } else {
         Outcome::NotAsExpected
     }
-}
-
-fn print(out: &mut dyn Write, text: &str) -> anyhow::Result<()> {
-    out.write_all(text.as_bytes())
-        .context("writing to standard output")
 }
 
 /// `validate`: run `cases` (every case when empty) on `store` and write the report into `dir`

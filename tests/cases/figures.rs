@@ -37,6 +37,29 @@ impl Rendered {
 }
 
 impl Rendered {
+    /// What a reader needs of the texts of the figure `what`: none outside the canvas, none over
+    /// another.
+    pub fn assert_legible(&self, what: &str) {
+        let outside = self.texts_outside_the_canvas();
+        assert!(
+            outside.is_empty(),
+            "{what}: text outside the {:.0} × {:.0} canvas: {outside:?}",
+            self.size.0,
+            self.size.1
+        );
+        let over = self.texts_over_each_other();
+        assert!(over.is_empty(), "{what}: texts over each other: {over:?}");
+    }
+
+    /// At least `axes` axes in the figure `what`, each with three labelled ticks or more.
+    pub fn assert_ticks(&self, what: &str, axes: usize) {
+        let ticks = self.tick_groups();
+        assert!(
+            ticks.iter().all(|(_, n)| *n >= 3) && ticks.len() >= axes,
+            "{what}: every axis needs three labelled ticks or more; tick groups {ticks:?}"
+        );
+    }
+
     /// The pairs of texts whose boxes overlap (by more than a pixel both ways): a label over
     /// another label cannot be read.
     pub fn texts_over_each_other(&self) -> Vec<String> {
@@ -234,27 +257,8 @@ fn every_figure_renders_to_png_with_ink_and_data() {
                 f.file_name,
                 shown.texts.len()
             );
-            let outside = shown.texts_outside_the_canvas();
-            assert!(
-                outside.is_empty(),
-                "{}: text outside the {:.0} × {:.0} canvas: {outside:?}",
-                f.file_name,
-                shown.size.0,
-                shown.size.1
-            );
-            let over = shown.texts_over_each_other();
-            assert!(
-                over.is_empty(),
-                "{}: texts over each other: {over:?}",
-                f.file_name
-            );
-            let ticks = shown.tick_groups();
-            let few: Vec<_> = ticks.iter().filter(|(_, n)| *n < 3).collect();
-            assert!(
-                few.is_empty() && ticks.len() >= 2 * f.panels.len(),
-                "{}: every axis needs three labelled ticks or more; tick groups {ticks:?}",
-                f.file_name
-            );
+            shown.assert_legible(&f.file_name);
+            shown.assert_ticks(&f.file_name, 2 * f.panels.len());
             for p in &f.panels {
                 assert!(
                     !p.title.trim().is_empty(),
@@ -279,21 +283,8 @@ fn every_figure_renders_to_png_with_ink_and_data() {
     .unwrap();
     let shown = render(&timing, &dir.join("timing_work_precision.png"));
     assert!(shown.ink > 0.01, "timing figure: {:.3} inked", shown.ink);
-    let outside = shown.texts_outside_the_canvas();
-    assert!(
-        outside.is_empty(),
-        "timing figure: text outside the canvas: {outside:?}"
-    );
-    let over = shown.texts_over_each_other();
-    assert!(
-        over.is_empty(),
-        "timing figure: texts over each other: {over:?}"
-    );
-    let ticks = shown.tick_groups();
-    assert!(
-        ticks.iter().all(|(_, n)| *n >= 3) && ticks.len() >= 4,
-        "timing figure: every axis needs three labelled ticks or more; tick groups {ticks:?}"
-    );
+    shown.assert_legible("timing figure");
+    shown.assert_ticks("timing figure", 4);
     assert_eq!(rendered, 14, "every figure of the report");
 }
 
@@ -310,16 +301,7 @@ fn the_sweep_map_renders_to_png() {
         "sweep map: {:.3} inked",
         shown.ink
     );
-    let outside = shown.texts_outside_the_canvas();
-    assert!(
-        outside.is_empty(),
-        "sweep map: text outside the canvas: {outside:?}"
-    );
-    let over = shown.texts_over_each_other();
-    assert!(
-        over.is_empty(),
-        "sweep map: texts over each other: {over:?}"
-    );
+    shown.assert_legible("sweep map");
     // The contour labels drawn in the plot stay inside its frame.
     let (left, right, top, bottom) = undex_daa::report::sweep_map::plot_frame();
     let (left, right, top, bottom) = (left as f32, right as f32, top as f32, bottom as f32);
