@@ -24,6 +24,7 @@ pub mod retarded_plate;
 pub mod ritz;
 pub mod similitude;
 pub mod stress;
+pub mod stress_field;
 pub mod taylor;
 pub mod two_step;
 pub mod von_karman;

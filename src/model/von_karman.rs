@@ -165,14 +165,8 @@ pub struct VonKarman {
     sin_y: DMatrix<f64>,
     sin_y_b2: DMatrix<f64>,
     cos_y_b: DMatrix<f64>,
-    /// The membrane's synthesis from F (even p × even q) likewise:
-    /// Nx = [cos]ₓ·F·[−q² cos]_y, Ny = [−p² cos]ₓ·F·[cos]_y, Nxy = [−p sin]ₓ·F·[q sin]_y.
-    cos_px: DMatrix<f64>,
-    cos_px_p2: DMatrix<f64>,
-    sin_px_p: DMatrix<f64>,
-    cos_qy: DMatrix<f64>,
-    cos_qy_q2: DMatrix<f64>,
-    sin_qy_q: DMatrix<f64>,
+    /// The membrane's synthesis from F on the grid ([`ForceTables`]).
+    grid: ForceTables,
     /// The discrete cosine transform (grid → coefficients of the even wavenumbers): (p × grid)
     /// for x, (grid × q) for y.
     dct_x: DMatrix<f64>,
@@ -207,6 +201,63 @@ fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
         }
     }
     c
+}
+
+/// The membrane's synthesis from the Airy coefficients F (even p × even q) at a set of points
+/// (x_i) × (y_j): Nx = [cos]ₓ·F·[−q² cos]_y, Ny = [−p² cos]ₓ·F·[cos]_y,
+/// Nxy = [−p sin]ₓ·F·[q sin]_y (wavenumbers pπ/a, qπ/b), plus the uniform (Nx0, Ny0).
+#[derive(Debug, Clone)]
+pub struct ForceTables {
+    cos_px: DMatrix<f64>,
+    cos_px_p2: DMatrix<f64>,
+    sin_px_p: DMatrix<f64>,
+    cos_qy: DMatrix<f64>,
+    cos_qy_q2: DMatrix<f64>,
+    sin_qy_q: DMatrix<f64>,
+}
+
+impl ForceTables {
+    /// The tables of a plate a × b whose modes reach (m_max, n_max), at `xs` × `ys` \[m\].
+    fn new((a, b): (f64, f64), (m_max, n_max): (usize, usize), xs: &[f64], ys: &[f64]) -> Self {
+        let px: Vec<f64> = (0..=m_max).map(|p| (2 * p) as f64 * PI / a).collect();
+        let qy: Vec<f64> = (0..=n_max).map(|q| (2 * q) as f64 * PI / b).collect();
+        // (points × wavenumbers) for x, (wavenumbers × points) for y.
+        let x_table = |f: fn(f64) -> f64, factor: &dyn Fn(f64) -> f64| {
+            DMatrix::from_fn(xs.len(), px.len(), |i, r| factor(px[r]) * f(px[r] * xs[i]))
+        };
+        let y_table = |f: fn(f64) -> f64, factor: &dyn Fn(f64) -> f64| {
+            DMatrix::from_fn(qy.len(), ys.len(), |s, j| factor(qy[s]) * f(qy[s] * ys[j]))
+        };
+        ForceTables {
+            cos_px: x_table(f64::cos, &|_| 1.0),
+            cos_px_p2: x_table(f64::cos, &|p| -p * p),
+            sin_px_p: x_table(f64::sin, &|p| -p),
+            cos_qy: y_table(f64::cos, &|_| 1.0),
+            cos_qy_q2: y_table(f64::cos, &|q| -q * q),
+            sin_qy_q: y_table(f64::sin, &|q| q),
+        }
+    }
+
+    fn forces(&self, f: &DMatrix<f64>, (nx0, ny0): (f64, f64)) -> MembraneForces {
+        let mut nx = product(&self.cos_px, &product(f, &self.cos_qy_q2));
+        let mut ny = product(&self.cos_px_p2, &product(f, &self.cos_qy));
+        let nxy = product(&self.sin_px_p, &product(f, &self.sin_qy_q));
+        nx.add_scalar_mut(nx0);
+        ny.add_scalar_mut(ny0);
+        MembraneForces {
+            nx_n_per_m: nx,
+            ny_n_per_m: ny,
+            nxy_n_per_m: nxy,
+            uniform_n_per_m: (nx0, ny0),
+        }
+    }
+}
+
+/// The K + 1 points i·L/K of a grid of K intervals over a length L.
+fn grid_points(length_m: f64, intervals: usize) -> Vec<f64> {
+    (0..=intervals)
+        .map(|i| length_m * i as f64 / intervals as f64)
+        .collect()
 }
 
 /// Two membranes are the same when they are built from the same plate, modes and edges (the
@@ -307,12 +358,12 @@ impl VonKarman {
             sin_y: table(&ny, ky, f64::sin, &|_| 1.0),
             sin_y_b2: table(&ny, ky, f64::sin, &|n| -(n * kb).powi(2)),
             cos_y_b: table(&ny, ky, f64::cos, &|n| n * kb),
-            cos_px: table(&px, kx, f64::cos, &|_| 1.0).transpose(),
-            cos_px_p2: table(&px, kx, f64::cos, &|p| -(p * ka).powi(2)).transpose(),
-            sin_px_p: table(&px, kx, f64::sin, &|p| -p * ka).transpose(),
-            cos_qy: table(&qy, ky, f64::cos, &|_| 1.0),
-            cos_qy_q2: table(&qy, ky, f64::cos, &|q| -(q * kb).powi(2)),
-            sin_qy_q: table(&qy, ky, f64::sin, &|q| q * kb),
+            grid: ForceTables::new(
+                (a, b),
+                (m_max, n_max),
+                &grid_points(a, kx),
+                &grid_points(b, ky),
+            ),
             dct_x: dct(&px, kx, &weight_x),
             dct_y: dct(&qy, ky, &weight_y).transpose(),
             project_x: table(&mx, kx, f64::sin, &|_| 1.0),
@@ -390,6 +441,19 @@ impl VonKarman {
         w1: &[f64],
         w2: &[f64],
     ) -> MembraneForces {
+        let (f, uniform) = self.airy(c1, c2, w1, w2);
+        self.grid.forces(&f, uniform)
+    }
+
+    /// The Airy coefficients F_pq (even p × even q) and the uniform forces (Nx0, Ny0) of the
+    /// symmetric bilinear form N(w1, w2).
+    fn airy(
+        &self,
+        c1: &Curvatures,
+        c2: &Curvatures,
+        w1: &[f64],
+        w2: &[f64],
+    ) -> (DMatrix<f64>, (f64, f64)) {
         // R = ½(2 w1,xy w2,xy − w1,xx w2,yy − w2,xx w1,yy)
         let mut r = c1.xy.component_mul(&c2.xy);
         for (((r, a), b), (c, d)) in r
@@ -403,7 +467,7 @@ impl VonKarman {
         }
         let f =
             product(&product(&self.dct_x, &r), &self.dct_y).component_mul(&self.inverse_operator);
-        let (nx0, ny0) = match self.edges {
+        let uniform = match self.edges {
             InplaneEdges::Movable => (0.0, 0.0),
             InplaneEdges::Immovable => {
                 let (ex, ey) = self.mean_slope_products(w1, w2);
@@ -415,17 +479,28 @@ impl VonKarman {
                 )
             }
         };
-        let mut nx = product(&self.cos_px, &product(&f, &self.cos_qy_q2));
-        let mut ny = product(&self.cos_px_p2, &product(&f, &self.cos_qy));
-        let nxy = product(&self.sin_px_p, &product(&f, &self.sin_qy_q));
-        nx.add_scalar_mut(nx0);
-        ny.add_scalar_mut(ny0);
-        MembraneForces {
-            nx_n_per_m: nx,
-            ny_n_per_m: ny,
-            nxy_n_per_m: nxy,
-            uniform_n_per_m: (nx0, ny0),
-        }
+        (f, uniform)
+    }
+
+    /// The synthesis tables of the membrane forces at the points `xs` × `ys` \[m\] (any points
+    /// of the plate, not only the grid's), for [`VonKarman::forces_at`].
+    pub fn force_tables(&self, xs_m: &[f64], ys_m: &[f64]) -> ForceTables {
+        let m_max = self.mx.last().copied().unwrap_or(1) as usize;
+        let n_max = self.ny.last().copied().unwrap_or(1) as usize;
+        ForceTables::new(
+            (self.length_x_m, self.length_y_m),
+            (m_max, n_max),
+            xs_m,
+            ys_m,
+        )
+    }
+
+    /// The membrane forces of the displacement `w_m` at the points of `tables`, (x × y)
+    /// matrices: the same Airy series as on the grid, summed at those points.
+    pub fn forces_at(&self, tables: &ForceTables, w_m: &[f64]) -> MembraneForces {
+        let c = self.curvatures(w_m);
+        let (f, uniform) = self.airy(&c, &c, w_m, w_m);
+        tables.forces(&f, uniform)
     }
 
     /// −(4/ab) ∫∫ (Nx w,xx + 2Nxy w,xy + Ny w,yy) ψ_k dA for every mode k \[Pa\].

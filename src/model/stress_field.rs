@@ -1,0 +1,553 @@
+//! The stresses over the whole plate, beyond the paper's centre stresses of Fig. 11 (Sec. 6:
+//! "the current formulations can be readily extended to analyze stresses and strains"): on a
+//! grid of (K + 1) × (K + 1) points (K = [`GRID_INTERVALS`], edges, corners and the centre
+//! included), on both faces of every ply, with the transverse shear of FSDT. Each state W of a
+//! run gives the in-plane stresses of every ply face, and [`StressPeaks`] keeps the largest von
+//! Mises stress (isotropic) or failure index (laminate, [`crate::model::failure`]), where and
+//! when, and the first yield or failure.
+//!
+//! With the rotations condensed as in Eq. (A1) ((Ψx, Ψy) = R_mn·W_mn, [`crate::model::stress`]):
+//! ```text
+//! κx = ψx,x,  κy = ψy,y,  κxy = ψx,y + ψy,x        (curvatures, the same at every z)
+//! σ_k(z) = Q̄_k z κ  (+ Q̄_k A⁻¹ N in large deflection, the membrane forces N of von Kármán)
+//! γxz = ψx + w,x,  γyz = ψy + w,y,  τ_k = Q̄s_k γ  (FSDT, constant through each ply)
+//! ```
+//! The transverse shear stresses are those of FSDT's constitutive law, constant through each
+//! ply (the shear correction k of the plate's stiffness is not in them): on a homogeneous plate
+//! the equilibrium (parabolic) distribution peaks at 1.5·k = 1.25 times this value at the
+//! mid-plane. The plane-stress criteria of the faces do not use them; the summary reports their
+//! largest resultant √(τ13² + τ23²) separately.
+
+use crate::model::failure::{
+    FailureCriterion, FailureIndex, FailureMode, LaminaStrengths, PlyStress, failure_index,
+};
+use crate::model::navier::{navier_matrix, rotations_per_deflection};
+use crate::model::plate::{Plate, odd_modes};
+use crate::model::von_karman::{ForceTables, MembraneCompliance, VonKarman};
+use std::sync::Arc;
+
+/// Grid intervals per direction of the whole-plate stress grid: points every a/8 and b/8, so
+/// the centre, the mid-edges, the corners and the quarter points are all on it.
+pub const GRID_INTERVALS: usize = 8;
+
+/// How the stresses are judged.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Verdict {
+    /// An isotropic plate: the von Mises stress of the plate-axes stresses, and yield at
+    /// `yield_stress_pa` when given.
+    VonMises { yield_stress_pa: Option<f64> },
+    /// A laminate: the ply-axes stresses, and the failure index of `criterion` when the
+    /// strengths are given.
+    Lamina {
+        strengths: Option<LaminaStrengths>,
+        criterion: FailureCriterion,
+    },
+}
+
+impl Verdict {
+    /// Whether the stresses can be judged (a yield stress or the lamina strengths given).
+    pub fn judges(&self) -> bool {
+        match self {
+            Verdict::VonMises { yield_stress_pa } => yield_stress_pa.is_some(),
+            Verdict::Lamina { strengths, .. } => strengths.is_some(),
+        }
+    }
+}
+
+/// A ply face: the ply (0-based from z = −h/2) and its height \[m\].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Face {
+    pub ply: usize,
+    pub z_m: f64,
+}
+
+/// The matrices of one face: curvature → stresses, membrane force → stresses, transverse
+/// shear strain → transverse shear stresses; in the plate axes for an isotropic plate
+/// (σx, σy, τxy; τxz, τyz), in the ply's axes for a laminate (σ1, σ2, τ12; τ13, τ23).
+#[derive(Debug, Clone)]
+struct FaceMaps {
+    bending: [[f64; 3]; 3],
+    membrane: Option<[[f64; 3]; 3]>,
+    shear: [[f64; 2]; 2],
+}
+
+/// The stress field of one plate and mode set on the whole-plate grid.
+#[derive(Debug, Clone)]
+pub struct StressField {
+    xs_m: Vec<f64>,
+    ys_m: Vec<f64>,
+    modes: usize,
+    /// Per grid point (x-major), the weights on W of (κx, κy, κxy) then (γxz, γyz): 5 rows of
+    /// `modes` each.
+    weights: Vec<f64>,
+    faces: Vec<Face>,
+    maps: Vec<FaceMaps>,
+    verdict: Verdict,
+    /// In large deflection, the membrane and its synthesis tables at the grid points.
+    membrane: Option<(Arc<VonKarman>, ForceTables)>,
+}
+
+/// The stresses of one state on the grid: per point (x-major) and face, the three in-plane
+/// stresses and the two transverse shear stresses \[Pa\], in the axes of [`FaceMaps`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldStresses {
+    pub in_plane_pa: Vec<[f64; 3]>,
+    pub transverse_pa: Vec<[f64; 2]>,
+}
+
+/// Why a stress field cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StressFieldError {
+    #[error(
+        "needs the rotations condensed out (structure.rotary_inertia = false): with rotary inertia they are states of their own, which the stress output does not read yet"
+    )]
+    RotaryInertia,
+    #[error("the membrane of large deflection: {0}")]
+    Membrane(#[from] crate::model::von_karman::MembraneError),
+}
+
+impl StressField {
+    /// The field of `plate` with the odd modes `per_direction` × `per_direction`
+    /// ([`odd_modes`], the order of the run's W), judged by `verdict`; in large deflection
+    /// `membrane` is the run's von Kármán membrane.
+    pub fn new(
+        plate: &Plate,
+        per_direction: u32,
+        verdict: Verdict,
+        membrane: Option<Arc<VonKarman>>,
+    ) -> Result<StressField, StressFieldError> {
+        if plate.rotary_inertia {
+            return Err(StressFieldError::RotaryInertia);
+        }
+        let grid = |length: f64| -> Vec<f64> {
+            (0..=GRID_INTERVALS)
+                .map(|i| length * i as f64 / GRID_INTERVALS as f64)
+                .collect()
+        };
+        let (xs_m, ys_m) = (grid(plate.length_x_m), grid(plate.length_y_m));
+        let modes = odd_modes(per_direction);
+        let basis = plate.basis();
+        let section = plate.section();
+        // Per mode: (α, β, rx, ry).
+        let per_mode: Vec<(f64, f64, f64, f64)> = modes
+            .iter()
+            .map(|&mode| {
+                let (alpha, beta) = basis.wavenumbers(mode);
+                let k = navier_matrix(
+                    &section,
+                    plate.length_x_m,
+                    plate.length_y_m,
+                    mode.m,
+                    mode.n,
+                    plate.reading.twist_coupling,
+                );
+                let (rx, ry) = rotations_per_deflection(&k);
+                (alpha, beta, rx, ry)
+            })
+            .collect();
+        let n = modes.len();
+        let mut weights = Vec::with_capacity(xs_m.len() * ys_m.len() * 5 * n);
+        for &x in &xs_m {
+            for &y in &ys_m {
+                let mut rows = vec![vec![0.0; n]; 5];
+                for (k, &(alpha, beta, rx, ry)) in per_mode.iter().enumerate() {
+                    let (sx, cx) = (alpha * x).sin_cos();
+                    let (sy, cy) = (beta * y).sin_cos();
+                    // ψx = rx W cos(αx) sin(βy), ψy = ry W sin(αx) cos(βy), w = W sin sin.
+                    rows[0][k] = -alpha * rx * sx * sy;
+                    rows[1][k] = -beta * ry * sx * sy;
+                    rows[2][k] = (beta * rx + alpha * ry) * cx * cy;
+                    rows[3][k] = (rx + alpha) * cx * sy;
+                    rows[4][k] = (ry + beta) * sx * cy;
+                }
+                for row in rows {
+                    weights.extend(row);
+                }
+            }
+        }
+        let laminate = &plate.laminate;
+        let z = laminate.interfaces_m();
+        let faces: Vec<Face> = (0..laminate.angles_deg.len())
+            .flat_map(|ply| {
+                [
+                    Face { ply, z_m: z[ply] },
+                    Face {
+                        ply,
+                        z_m: z[ply + 1],
+                    },
+                ]
+            })
+            .collect();
+        let compliance = match &membrane {
+            Some(_) => Some(MembraneCompliance::of(&laminate.membrane_stiffness())?),
+            None => None,
+        };
+        let ply_axes = matches!(verdict, Verdict::Lamina { .. });
+        let lamina = &laminate.lamina;
+        let maps = faces
+            .iter()
+            .map(|face| {
+                let theta = laminate.angles_deg[face.ply].to_radians();
+                let q = lamina.rotated_reduced_stiffness(theta);
+                let (s, c) = theta.sin_cos();
+                // Plate axes → ply axes of (σx, σy, τxy).
+                let t = if ply_axes {
+                    [
+                        [c * c, s * s, 2.0 * c * s],
+                        [s * s, c * c, -2.0 * c * s],
+                        [-c * s, c * s, c * c - s * s],
+                    ]
+                } else {
+                    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+                };
+                let tq = multiply(&t, &q);
+                let bending = std::array::from_fn(|i| std::array::from_fn(|j| face.z_m * tq[i][j]));
+                let membrane = compliance.as_ref().map(|a| {
+                    crate::model::stress::membrane_stress_per_force(plate, a, face.ply, ply_axes)
+                });
+                // γ13 = c γxz + s γyz, γ23 = −s γxz + c γyz; τ13 = G13 γ13, τ23 = G23 γ23
+                // (ply axes), or for an isotropic plate τxz = G γxz, τyz = G γyz.
+                let shear = if ply_axes {
+                    [
+                        [lamina.g13_pa * c, lamina.g13_pa * s],
+                        [-lamina.g23_pa * s, lamina.g23_pa * c],
+                    ]
+                } else {
+                    [[lamina.g13_pa, 0.0], [0.0, lamina.g23_pa]]
+                };
+                FaceMaps {
+                    bending,
+                    membrane,
+                    shear,
+                }
+            })
+            .collect();
+        let membrane = membrane.map(|m| {
+            let tables = m.force_tables(&xs_m, &ys_m);
+            (m, tables)
+        });
+        Ok(StressField {
+            xs_m,
+            ys_m,
+            modes: n,
+            weights,
+            faces,
+            maps,
+            verdict,
+            membrane,
+        })
+    }
+
+    pub fn verdict(&self) -> Verdict {
+        self.verdict
+    }
+
+    pub fn faces(&self) -> &[Face] {
+        &self.faces
+    }
+
+    /// Grid points (x-major).
+    pub fn points(&self) -> usize {
+        self.xs_m.len() * self.ys_m.len()
+    }
+
+    /// (x, y) \[m\] of grid point `point`.
+    pub fn point_m(&self, point: usize) -> (f64, f64) {
+        let ny = self.ys_m.len();
+        (self.xs_m[point / ny], self.ys_m[point % ny])
+    }
+
+    /// The grid point at the plate centre (a/2, b/2).
+    pub fn centre_point(&self) -> usize {
+        let half = GRID_INTERVALS / 2;
+        half * self.ys_m.len() + half
+    }
+
+    /// The stresses of the state with modal deflections `w_m` on the grid.
+    pub fn stresses(&self, w_m: &[f64]) -> FieldStresses {
+        debug_assert_eq!(w_m.len(), self.modes);
+        let forces = self
+            .membrane
+            .as_ref()
+            .map(|(m, tables)| m.forces_at(tables, w_m));
+        let faces = self.faces.len();
+        let mut in_plane = Vec::with_capacity(self.points() * faces);
+        let mut transverse = Vec::with_capacity(self.points() * faces);
+        let dot = |row: &[f64]| row.iter().zip(w_m).map(|(a, w)| a * w).sum::<f64>();
+        for point in 0..self.points() {
+            let block = &self.weights[point * 5 * self.modes..(point + 1) * 5 * self.modes];
+            let field: [f64; 5] =
+                std::array::from_fn(|r| dot(&block[r * self.modes..(r + 1) * self.modes]));
+            let n = forces.as_ref().map(|f| {
+                let (i, j) = (point / self.ys_m.len(), point % self.ys_m.len());
+                [
+                    f.nx_n_per_m[(i, j)],
+                    f.ny_n_per_m[(i, j)],
+                    f.nxy_n_per_m[(i, j)],
+                ]
+            });
+            for map in &self.maps {
+                let mut sigma: [f64; 3] = std::array::from_fn(|i| {
+                    (0..3).map(|j| map.bending[i][j] * field[j]).sum::<f64>()
+                });
+                if let (Some(m), Some(n)) = (&map.membrane, &n) {
+                    for (s, row) in sigma.iter_mut().zip(m) {
+                        *s += row[0] * n[0] + row[1] * n[1] + row[2] * n[2];
+                    }
+                }
+                in_plane.push(sigma);
+                transverse.push(std::array::from_fn(|i| {
+                    map.shear[i][0] * field[3] + map.shear[i][1] * field[4]
+                }));
+            }
+        }
+        FieldStresses {
+            in_plane_pa: in_plane,
+            transverse_pa: transverse,
+        }
+    }
+
+    /// The judged value of one face's in-plane stresses: the von Mises stress \[Pa\]
+    /// (isotropic), or the failure index (laminate with strengths) and its mode; `None` for a
+    /// laminate without strengths.
+    pub fn judge(&self, stress: &[f64; 3]) -> Option<FailureIndex> {
+        match self.verdict {
+            Verdict::VonMises { .. } => Some(FailureIndex {
+                index: crate::model::stress::von_mises_pa(stress[0], stress[1], stress[2]),
+                mode: None,
+            }),
+            Verdict::Lamina {
+                strengths: Some(strengths),
+                criterion,
+            } => Some(
+                failure_index(
+                    criterion,
+                    &strengths,
+                    &PlyStress {
+                        sigma_1_pa: stress[0],
+                        sigma_2_pa: stress[1],
+                        tau_12_pa: stress[2],
+                    },
+                )
+                .expect("s23 is required with Hashin when the scenario is read"),
+            ),
+            Verdict::Lamina {
+                strengths: None, ..
+            } => None,
+        }
+    }
+
+    /// Whether a judged value fails: von Mises ≥ yield stress, failure index ≥ 1.
+    pub fn fails(&self, judged: f64) -> bool {
+        match self.verdict {
+            Verdict::VonMises { yield_stress_pa } => yield_stress_pa.is_some_and(|y| judged >= y),
+            Verdict::Lamina { strengths, .. } => strengths.is_some() && judged >= 1.0,
+        }
+    }
+}
+
+fn multiply(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+/// Where and when a largest value was found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FieldPeak {
+    pub value: f64,
+    pub t_s: f64,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub face: Face,
+    pub mode: Option<FailureMode>,
+}
+
+/// The largest values of a run's stresses over the whole plate, and the first failure.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StressPeaks {
+    /// The largest judged value (von Mises \[Pa\] or failure index); for a laminate without
+    /// strengths the largest |σ1| \[Pa\].
+    pub judged: Option<FieldPeak>,
+    /// The first instant and place of yield or failure.
+    pub first_failure: Option<FieldPeak>,
+    /// The largest transverse shear resultant √(τ13² + τ23²) \[Pa\].
+    pub transverse_shear: Option<FieldPeak>,
+    /// Instants observed.
+    pub samples: u64,
+}
+
+impl StressPeaks {
+    /// Take the stresses `stresses` of `field` at time `t_s` into the peaks.
+    pub fn observe(&mut self, field: &StressField, t_s: f64, stresses: &FieldStresses) {
+        self.samples += 1;
+        let faces = field.faces.len();
+        let mut first_here: Option<FieldPeak> = None;
+        for (k, (sigma, tau)) in stresses
+            .in_plane_pa
+            .iter()
+            .zip(&stresses.transverse_pa)
+            .enumerate()
+        {
+            let (point, face) = (k / faces, field.faces[k % faces]);
+            let (x_m, y_m) = field.point_m(point);
+            let at = |value: f64, mode: Option<FailureMode>| FieldPeak {
+                value,
+                t_s,
+                x_m,
+                y_m,
+                face,
+                mode,
+            };
+            let judged = field.judge(sigma).unwrap_or(FailureIndex {
+                index: sigma[0].abs(),
+                mode: None,
+            });
+            if self.judged.is_none_or(|p| judged.index > p.value) {
+                self.judged = Some(at(judged.index, judged.mode));
+            }
+            if self.first_failure.is_none()
+                && field.fails(judged.index)
+                && first_here.is_none_or(|p| judged.index > p.value)
+            {
+                first_here = Some(at(judged.index, judged.mode));
+            }
+            let shear = tau[0].hypot(tau[1]);
+            if self.transverse_shear.is_none_or(|p| shear > p.value) {
+                self.transverse_shear = Some(at(shear, None));
+            }
+        }
+        if self.first_failure.is_none() {
+            self.first_failure = first_here;
+        }
+    }
+
+    /// Whether the run yields or fails anywhere on the grid.
+    pub fn fails(&self) -> bool {
+        self.first_failure.is_some()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::stress::{
+        combine, ply_axes_weights, static_uniform_pressure_amplitudes_m, stress_weights_in_ply,
+    };
+
+    fn steel(a: f64, b: f64, h: f64) -> Plate {
+        Plate {
+            laminate: crate::model::fixtures::steel_laminate(h),
+            ..crate::model::fixtures::steel_plate(a, b)
+        }
+    }
+
+    /// At every grid point and face the field equals the point stresses of
+    /// [`crate::model::stress`] (the same Navier weights, summed another way), in the plate
+    /// axes for an isotropic plate and in the ply axes for a laminate.
+    #[test]
+    fn grid_stresses_equal_the_point_stresses() {
+        let paper = crate::paper::Paper::bundled().unwrap();
+        let cfrp = paper.cfrp_plate(0.1, crate::model::readings::CfrpStacking::default());
+        let m = 4;
+        let w: Vec<f64> = (0..(m * m) as usize)
+            .map(|k| 1e-4 / (1.0 + k as f64) * if k % 3 == 0 { -1.0 } else { 1.0 })
+            .collect();
+        for (plate, verdict) in [
+            (
+                steel(1.0, 0.8, 5e-3),
+                Verdict::VonMises {
+                    yield_stress_pa: None,
+                },
+            ),
+            (
+                cfrp,
+                Verdict::Lamina {
+                    strengths: None,
+                    criterion: FailureCriterion::TsaiWu,
+                },
+            ),
+        ] {
+            let field = StressField::new(&plate, m, verdict, None).unwrap();
+            let s = field.stresses(&w);
+            let faces = field.faces().len();
+            for point in [0, 7, field.centre_point(), 50, field.points() - 1] {
+                let (x, y) = field.point_m(point);
+                for (f, face) in field.faces().iter().enumerate() {
+                    let weights = stress_weights_in_ply(&plate, m, x, y, face.z_m, face.ply);
+                    let expected = match verdict {
+                        Verdict::VonMises { .. } => [
+                            combine(&weights.sigma_x, &w),
+                            combine(&weights.sigma_y, &w),
+                            combine(&weights.tau_xy, &w),
+                        ],
+                        Verdict::Lamina { .. } => {
+                            let p = ply_axes_weights(&plate, &weights, face.ply);
+                            [
+                                combine(&p.sigma_1, &w),
+                                combine(&p.sigma_2, &w),
+                                combine(&p.tau_12, &w),
+                            ]
+                        }
+                    };
+                    let got = s.in_plane_pa[point * faces + f];
+                    let scale = expected.iter().fold(1.0f64, |a, v| a.max(v.abs()));
+                    for i in 0..3 {
+                        crate::assert_abs!(got[i], expected[i], 1e-12 * scale);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The static Navier solution of a square steel plate under uniform pressure. The largest
+    /// von Mises stress on the grid is not at the centre but at a corner, where the twisting
+    /// moment Mxy puts the faces in pure shear: √3·6·Mxy/h² against the centre's equal-biaxial
+    /// 6·Mx/h². Timoshenko & Woinowsky-Krieger (§30, Table 8, a/b = 1, as printed in its
+    /// second-hand copies; not a report reference) give Mx = 0.0479 q a² at the centre and the
+    /// corner force R = 2·Mxy = 0.065 q a²: so 0.338 q a²/h² at the corner against 0.287 at the
+    /// centre. At the centre σx = σy. The largest transverse shear is at the mid-edges, with
+    /// the resultant Q = k·G·γ·h there within 1 % of Timoshenko's (Qx)max = 0.338 q a.
+    #[test]
+    fn static_square_plate_peaks_at_the_corners_and_shears_at_the_edges() {
+        let (a, h, q) = (1.0, 0.01, 1e4);
+        let plate = steel(a, a, h);
+        let m = 40;
+        let w = static_uniform_pressure_amplitudes_m(&plate, m, q);
+        let field = StressField::new(
+            &plate,
+            m,
+            Verdict::VonMises {
+                yield_stress_pa: Some(1.0),
+            },
+            None,
+        )
+        .unwrap();
+        let stresses = field.stresses(&w);
+        let mut peaks = StressPeaks::default();
+        peaks.observe(&field, 0.5, &stresses);
+        let peak = peaks.judged.unwrap();
+        let corners = [(0.0, 0.0), (0.0, a), (a, 0.0), (a, a)];
+        assert!(corners.contains(&(peak.x_m, peak.y_m)), "{peak:?}");
+        assert!(peak.face.z_m.abs() == h / 2.0);
+        let scale = q * a * a / (h * h);
+        crate::assert_rel!(peak.value / scale, 3f64.sqrt() * 6.0 * 0.065 / 2.0, 0.01);
+        let faces = field.faces().len();
+        let centre = stresses.in_plane_pa[field.centre_point() * faces + faces - 1];
+        crate::assert_rel!(centre[0], centre[1], 1e-12);
+        crate::assert_rel!(centre[0] / scale, 6.0 * 0.0479, 0.002);
+        let first = peaks.first_failure.unwrap();
+        assert_eq!(first.t_s, 0.5);
+        assert_eq!(
+            first, peak,
+            "the first failure is the largest of its instant"
+        );
+        let shear = peaks.transverse_shear.unwrap();
+        let mid_edge = [(0.0, a / 2.0), (a, a / 2.0), (a / 2.0, 0.0), (a / 2.0, a)];
+        assert!(
+            mid_edge.contains(&(shear.x_m, shear.y_m)),
+            "the transverse shear peaks at a mid-edge: {shear:?}"
+        );
+        let k = plate.shear_correction;
+        let resultant = k * shear.value * h;
+        crate::assert_rel!(resultant / (q * a), 0.338, 0.01);
+    }
+}
