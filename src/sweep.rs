@@ -291,7 +291,7 @@ fn point_with(
             cancel: Some(crate::files::interrupt::flag()),
             ..RunControl::default()
         },
-        |_, _| Ok(()),
+        |_, _, _| Ok(()),
     )?;
     let decay_time_s = wave.decay_time_s();
     let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();

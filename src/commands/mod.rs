@@ -10,6 +10,7 @@
 pub mod bench;
 pub mod modes;
 pub mod simulate;
+mod stress_output;
 pub mod sweep;
 pub mod validate;
 

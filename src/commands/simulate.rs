@@ -3,9 +3,10 @@
 //! acoustics (retarded Rayleigh integral) instead. The summary (peak, its time, w_max/h, the TNT
 //! load's P0, τ and ψ) and every validity warning go to the console. With `--stresses` the CSV
 //! gains the stresses at the plate centre: on an isotropic plate the plane stresses on the
-//! air-backed face and their von Mises equivalent, the summary the peak and the first yield; on
-//! a laminate the ply stresses of the critical ply face and its failure index
-//! ([`crate::model::failure`]), the summary the peak index and the first ply failure.
+//! air-backed face and their von Mises equivalent; on a laminate the ply stresses of the
+//! critical ply face and its failure index ([`crate::model::failure`]). The summary gives the
+//! peak over the whole plate (a grid, every ply face, the transverse shear), where and when, and
+//! the first yield or ply failure ([`super::stress_output`]).
 
 use super::Console;
 use crate::export::CsvRows;
@@ -37,16 +38,21 @@ pub fn simulate(
         return retarded(out, &s, file, console);
     }
     let (wave, structure, solver) = s.simulation()?;
-    let centre = if stresses {
-        Some(CentreStresses::of(&s, structure)?)
-    } else {
-        None
-    };
+    if stresses {
+        super::stress_output::StressOutput::check(&s, structure)?;
+    }
     s.check_setup_work(SetupFor::Run)?;
     super::say_warnings(console, &s.warnings());
     let system = crate::model::daa1::ModalSystem::of_structure(s.fluid, wave, structure);
     let system = if s.baffle { system.baffled() } else { system };
     let system = s.with_large_deflection(system, structure)?;
+    let mut stress_output = if stresses {
+        Some(super::stress_output::StressOutput::of(
+            &s, structure, &system,
+        )?)
+    } else {
+        None
+    };
     let named = |e: simulate::SimulationError| {
         anyhow::Error::new(e).context(scenario.display().to_string())
     };
@@ -73,6 +79,7 @@ pub fn simulate(
     let control = RunControl {
         progress: Some(&progress),
         cancel: Some(crate::files::interrupt::flag()),
+        states: stresses,
         // The output-to-output stepping runs on one thread, so the core count (cgroup reads:
         // 50–80 µs of a 2–3 ms run here) is asked only for the step loops that use it.
         threads: if simulate::at_output_interval(&solver) {
@@ -81,15 +88,13 @@ pub fn simulate(
             std::thread::available_parallelism().map_or(1, |n| n.get())
         },
     };
-    let header = centre
+    let header = stress_output
         .as_ref()
-        .map_or(simulate::CSV_HEADER, CentreStresses::header);
-    let probes: &[Vec<f64>] = centre.as_ref().map_or(&[], |c| &c.weights);
-    let mut peak_stress = StressPeak::default();
-    let mut row_numbers = |row: &simulate::Sample, extra: &[f64]| -> Vec<f64> {
+        .map_or(simulate::CSV_HEADER, |o| o.header());
+    let mut row_numbers = |row: &simulate::Sample, w_m: &[f64]| -> Vec<f64> {
         let mut numbers = simulate::csv_numbers(row).to_vec();
-        if let Some(c) = &centre {
-            c.extend_row(row.t_s, extra, &mut numbers, &mut peak_stress);
+        if let Some(o) = stress_output.as_mut() {
+            o.extend_row(row.t_s, w_m, &mut numbers);
         }
         numbers
     };
@@ -104,8 +109,8 @@ pub fn simulate(
             )?;
             let mut csv = CsvRows::numbers_after_header(&mut f, header);
             let summary = checked
-                .run(probes, control, |row, extra| {
-                    csv.numbers(&row_numbers(row, extra))
+                .run(&[], control, |row, _, w_m| {
+                    csv.numbers(&row_numbers(row, w_m))
                 })
                 .map_err(named)?;
             // The bar is cleared before any line is said, so none is left on the terminal.
@@ -121,8 +126,8 @@ pub fn simulate(
             let mut csv = CsvRows::numbers_with_header(&mut *out, header)
                 .context("writing to standard output")?;
             let summary = checked
-                .run(probes, control, |row, extra| {
-                    csv.numbers(&row_numbers(row, extra))
+                .run(&[], control, |row, _, w_m| {
+                    csv.numbers(&row_numbers(row, w_m))
                 })
                 .map_err(named)?;
             bar.finish();
@@ -145,310 +150,12 @@ pub fn simulate(
     for line in summary_lines(&s, &system.wave, system.areal_mass_kg_per_m2, plate, &peak) {
         console.say(&line);
     }
-    if let Some(c) = &centre {
-        for line in peak_stress.summary_lines(&c.material, summary.steps) {
+    if let Some(o) = &stress_output {
+        for line in o.summary_lines(summary.steps) {
             console.say(&line);
         }
     }
     Ok(())
-}
-
-/// The stress probes of `simulate --stresses` at the plate centre: for an isotropic plate σx,
-/// σy, τxy on the air-backed face z = +h/2 (the face in tension when the plate deflects away
-/// from the water); for a laminate σ1, σ2, τ12 in the ply's axes on both faces of every ply;
-/// in large deflection each with the membrane's share added.
-struct CentreStresses {
-    /// One weight vector per probe, on the modal amplitudes ([`crate::model::stress`]); for a
-    /// laminate three per ply face, in the order of `faces`.
-    weights: Vec<Vec<f64>>,
-    material: StressMaterial,
-    /// In large deflection, per probed face (one for an isotropic plate) the matrix from the
-    /// membrane forces (Nx, Ny, Nxy) at the centre, which the run hands over after the probes'
-    /// values, to that face's stresses ([`crate::model::stress::membrane_stress_per_force`]).
-    membrane: Option<Vec<[[f64; 3]; 3]>>,
-}
-
-/// What the stress output judges the stresses by.
-enum StressMaterial {
-    Isotropic {
-        yield_stress_pa: Option<f64>,
-    },
-    Laminate {
-        /// (ply, z) of each face probed, ply 0-based from z = −h/2; the last is the air-backed
-        /// face of the outer ply.
-        faces: Vec<(usize, f64)>,
-        strengths: Option<crate::model::failure::LaminaStrengths>,
-        criterion: crate::model::failure::FailureCriterion,
-    },
-}
-
-impl CentreStresses {
-    fn of(s: &Scenario, structure: &crate::model::daa1::Structure) -> anyhow::Result<Self> {
-        use crate::model::stress::{ply_axes_weights, stress_weights_in_ply};
-        let refuse = |why: &str| anyhow::anyhow!("{}: --stresses {why}", s.file.display());
-        let crate::model::daa1::Structure::Plate {
-            plate,
-            modes_per_direction,
-            ..
-        } = structure
-        else {
-            return Err(refuse(
-                "needs a plate (structure.kind = \"plate\"): a rigid plate has no bending stress",
-            ));
-        };
-        if plate.rotary_inertia {
-            return Err(refuse(
-                "needs the rotations condensed out (structure.rotary_inertia = false): with rotary inertia they are states of their own, which the stress output does not read yet",
-            ));
-        }
-        let (x, y) = (plate.length_x_m / 2.0, plate.length_y_m / 2.0);
-        let compliance = match s.large_deflection {
-            Some(_) => Some(
-                crate::model::von_karman::MembraneCompliance::of(
-                    &plate.laminate.membrane_stiffness(),
-                )
-                .map_err(|e| refuse(&e.to_string()))?,
-            ),
-            None => None,
-        };
-        let membrane_of = |ply: usize, ply_axes: bool| {
-            compliance
-                .as_ref()
-                .map(|c| crate::model::stress::membrane_stress_per_force(plate, c, ply, ply_axes))
-        };
-        let at =
-            |z: f64, ply: usize| stress_weights_in_ply(plate, *modes_per_direction, x, y, z, ply);
-        match s.strength {
-            Some(crate::scenario::Strength::Isotropic { yield_stress_pa }) => {
-                let plies = plate.laminate.angles_deg.len();
-                let w = at(plate.thickness_m() / 2.0, plies - 1);
-                Ok(CentreStresses {
-                    weights: vec![w.sigma_x, w.sigma_y, w.tau_xy],
-                    material: StressMaterial::Isotropic { yield_stress_pa },
-                    membrane: membrane_of(plies - 1, false).map(|m| vec![m]),
-                })
-            }
-            Some(crate::scenario::Strength::Laminate {
-                strengths,
-                criterion,
-            }) => {
-                let z = plate.laminate.interfaces_m();
-                let faces: Vec<(usize, f64)> = (0..plate.laminate.angles_deg.len())
-                    .flat_map(|k| [(k, z[k]), (k, z[k + 1])])
-                    .collect();
-                let mut weights = Vec::with_capacity(3 * faces.len());
-                for &(ply, z) in &faces {
-                    let w = ply_axes_weights(plate, &at(z, ply), ply);
-                    weights.extend([w.sigma_1, w.sigma_2, w.tau_12]);
-                }
-                let membrane = compliance.is_some().then(|| {
-                    faces
-                        .iter()
-                        .map(|&(ply, _)| membrane_of(ply, true).expect("in large deflection"))
-                        .collect()
-                });
-                Ok(CentreStresses {
-                    weights,
-                    material: StressMaterial::Laminate {
-                        faces,
-                        strengths,
-                        criterion,
-                    },
-                    membrane,
-                })
-            }
-            None => Err(refuse("needs a plate with a material")),
-        }
-    }
-
-    fn header(&self) -> &'static str {
-        match &self.material {
-            StressMaterial::Isotropic { .. } => simulate::CSV_HEADER_WITH_STRESSES,
-            StressMaterial::Laminate {
-                strengths: None, ..
-            } => simulate::CSV_HEADER_WITH_PLY_STRESSES,
-            StressMaterial::Laminate { .. } => simulate::CSV_HEADER_WITH_FAILURE,
-        }
-    }
-
-    /// The stresses of every probed face from the run's outputs: the bending probes' values,
-    /// plus in large deflection the membrane's share from the centre forces that follow them.
-    fn stresses(&self, extra: &[f64]) -> Vec<f64> {
-        let probes = self.weights.len();
-        let mut values = extra[..probes].to_vec();
-        if let Some(matrices) = &self.membrane {
-            let n = &extra[probes..probes + 3];
-            for (face, m) in matrices.iter().enumerate() {
-                for (i, row) in m.iter().enumerate() {
-                    values[3 * face + i] += row[0] * n[0] + row[1] * n[1] + row[2] * n[2];
-                }
-            }
-        }
-        values
-    }
-
-    /// The stress columns of one row from the probes' values, and the running peak.
-    fn extend_row(&self, t_s: f64, extra: &[f64], numbers: &mut Vec<f64>, peak: &mut StressPeak) {
-        use crate::model::failure::{PlyStress, failure_index};
-        let extra = &self.stresses(extra)[..];
-        match &self.material {
-            StressMaterial::Isotropic { yield_stress_pa } => {
-                let von_mises = crate::model::stress::von_mises_pa(extra[0], extra[1], extra[2]);
-                peak.observe(
-                    t_s,
-                    von_mises,
-                    None,
-                    yield_stress_pa.is_some_and(|y| von_mises >= y),
-                );
-                numbers.extend_from_slice(&extra[..3]);
-                numbers.push(von_mises);
-            }
-            StressMaterial::Laminate {
-                faces,
-                strengths,
-                criterion,
-            } => {
-                let stress = |k: usize| PlyStress {
-                    sigma_1_pa: extra[3 * k],
-                    sigma_2_pa: extra[3 * k + 1],
-                    tau_12_pa: extra[3 * k + 2],
-                };
-                let (k, index) = match strengths {
-                    None => (faces.len() - 1, None),
-                    Some(strengths) => {
-                        // The critical face: the largest index (the first of equals).
-                        let (k, f) = (0..faces.len())
-                            .map(|k| {
-                                let f = failure_index(*criterion, strengths, &stress(k)).expect(
-                                    "s23 is required with Hashin when the scenario is read",
-                                );
-                                (k, f)
-                            })
-                            .reduce(|best, next| {
-                                if next.1.index > best.1.index {
-                                    next
-                                } else {
-                                    best
-                                }
-                            })
-                            .expect("a laminate has at least one ply");
-                        (k, Some(f))
-                    }
-                };
-                let st = stress(k);
-                numbers.extend([st.sigma_1_pa, st.sigma_2_pa, st.tau_12_pa]);
-                if let Some(f) = index {
-                    numbers.push(f.index);
-                    let (ply, z_m) = faces[k];
-                    let face = PlyFace {
-                        ply,
-                        z_m,
-                        mode: f.mode,
-                    };
-                    peak.observe(t_s, f.index, Some(face), f.index >= 1.0);
-                }
-                numbers.push((faces[k].0 + 1) as f64);
-                numbers.push(faces[k].1);
-            }
-        }
-    }
-}
-
-/// The largest von Mises stress (isotropic) or failure index (laminate with strengths) over the
-/// output rows, where, and the first row that yields or fails.
-#[derive(Debug, Default)]
-struct StressPeak {
-    value: f64,
-    time_s: f64,
-    /// Where the peak is (laminates).
-    at: Option<PlyFace>,
-    /// The time of the first yield or failure, and where (laminates).
-    first: Option<(f64, Option<PlyFace>)>,
-}
-
-/// A ply face (ply 0-based from z = −h/2, its height) and the failure mode there, if named.
-#[derive(Debug, Clone, Copy)]
-struct PlyFace {
-    ply: usize,
-    z_m: f64,
-    mode: Option<crate::model::failure::FailureMode>,
-}
-
-impl StressPeak {
-    fn observe(&mut self, t_s: f64, value: f64, at: Option<PlyFace>, fails: bool) {
-        if value > self.value {
-            self.value = value;
-            self.time_s = t_s;
-            self.at = at;
-        }
-        if self.first.is_none() && fails {
-            self.first = Some((t_s, at));
-        }
-    }
-
-    fn summary_lines(&self, material: &StressMaterial, steps: u64) -> Vec<String> {
-        let place = |at: &Option<PlyFace>| {
-            at.map_or(String::new(), |f| {
-                format!(
-                    " in ply {} at z = {} m{}",
-                    f.ply + 1,
-                    sig(f.z_m, 4),
-                    f.mode.map_or(String::new(), |m| format!(", {}", m.label()))
-                )
-            })
-        };
-        match material {
-            StressMaterial::Isotropic { yield_stress_pa } => {
-                let mut lines = vec![format!(
-                    "peak von Mises stress at the plate centre (air-backed face) = {} Pa at t = {} s (over the output rows of {steps} time steps)",
-                    sig(self.value, 4),
-                    sig(self.time_s, 4)
-                )];
-                lines.push(match (yield_stress_pa, self.first) {
-                    (None, _) => "no structure.material.yield_stress given: stresses only, no yield verdict".into(),
-                    (Some(y), Some((t, _))) => format!(
-                        "warning: first yield at the plate centre at t = {} s (von Mises ≥ yield_stress = {} Pa): the linear elastic model does not hold beyond it",
-                        sig(t, 4),
-                        sig(*y, 4)
-                    ),
-                    (Some(y), None) => format!(
-                        "no yield at the plate centre: the peak von Mises stress is {} of yield_stress = {} Pa",
-                        crate::numfmt::percent(self.value / y),
-                        sig(*y, 4)
-                    ),
-                });
-                lines
-            }
-            StressMaterial::Laminate {
-                strengths: None, ..
-            } => vec!["no lamina strengths (structure.material.xt, xc, yt, yc, s12) given: ply stresses only (the outer ply on the air-backed face), no failure verdict".into()],
-            StressMaterial::Laminate { criterion, .. } => {
-                let name = match criterion {
-                    crate::model::failure::FailureCriterion::MaxStress => "maximum stress",
-                    crate::model::failure::FailureCriterion::TsaiWu => "Tsai–Wu",
-                    crate::model::failure::FailureCriterion::Hashin => "Hashin",
-                };
-                let mut lines = vec![format!(
-                    "peak {name} failure index at the plate centre = {}{} at t = {} s (every ply face; over the output rows of {steps} time steps)",
-                    sig(self.value, 4),
-                    place(&self.at),
-                    sig(self.time_s, 4)
-                )];
-                lines.push(match self.first {
-                    Some((t, at)) => format!(
-                        "warning: first ply failure at the plate centre at t = {} s{} ({name} index ≥ 1): the linear elastic model does not hold beyond it",
-                        sig(t, 4),
-                        place(&at)
-                    ),
-                    None => format!(
-                        "no ply failure at the plate centre: the peak {name} index is {}",
-                        sig(self.value, 4)
-                    ),
-                });
-                lines
-            }
-        }
-    }
 }
 
 /// Most steps of a `fluid.model = "retarded"` run: its history is kept in memory (the output
@@ -716,6 +423,22 @@ mod tests {
             peak > 240e6,
             "the 2.5 MPa step takes the 5.76 mm plate past 240 MPa: {peak}"
         );
+        // The summary's peak over the whole plate is at least the centre's, which is the
+        // CSV column's largest value (printed to 4 digits).
+        let line = said
+            .iter()
+            .find(|l| l.starts_with("peak von Mises stress over the plate"))
+            .expect("the whole-plate peak");
+        let number_after = |key: &str| -> f64 {
+            let rest = &line[line.find(key).unwrap() + key.len()..];
+            rest.split_whitespace().next().unwrap().parse().unwrap()
+        };
+        let (plate, centre) = (number_after("time steps = "), number_after("columns) "));
+        assert!(plate >= centre, "{line}");
+        assert!(
+            (centre / peak - 1.0).abs() < 5e-4,
+            "{line}: CSV peak {peak}"
+        );
         let yielded = said
             .iter()
             .find(|l| l.contains("first yield"))
@@ -724,7 +447,7 @@ mod tests {
         let (_, said) = run(&scenario(dir.path(), "high.toml", &with_yield("2e9")));
         assert!(
             said.iter()
-                .any(|l| l.starts_with("no yield at the plate centre")),
+                .any(|l| l.starts_with("no yield anywhere on the plate")),
             "{said:?}"
         );
         let (_, said) = run(&scenario(dir.path(), "none.toml", &|s| s));
@@ -831,14 +554,16 @@ mod tests {
                 .find(|l| l.contains("first ply failure"))
                 .expect("a failure");
             assert!(
-                failed.starts_with("warning:") && failed.contains(" in ply "),
+                failed.starts_with("warning:")
+                    && failed.contains("at (x, y) = (")
+                    && failed.contains(", ply "),
                 "{failed}"
             );
             let high = format!("{}failure_criterion = \"{criterion}\"\n", strengths(50.0));
             let (_, said) = run(&write("high.toml", &high)).unwrap();
             assert!(
                 said.iter()
-                    .any(|l| l.starts_with("no ply failure at the plate centre")),
+                    .any(|l| l.starts_with("no ply failure anywhere on the plate")),
                 "{criterion}: {said:?}"
             );
         }

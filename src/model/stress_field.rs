@@ -109,16 +109,14 @@ pub enum StressFieldError {
 impl StressField {
     /// The field of `plate` with the odd modes `per_direction` × `per_direction`
     /// ([`odd_modes`], the order of the run's W), judged by `verdict`; in large deflection
-    /// `membrane` is the run's von Kármán membrane.
+    /// `membrane` is the run's von Kármán membrane (of the same plate and modes).
     pub fn new(
         plate: &Plate,
         per_direction: u32,
         verdict: Verdict,
         membrane: Option<Arc<VonKarman>>,
     ) -> Result<StressField, StressFieldError> {
-        if plate.rotary_inertia {
-            return Err(StressFieldError::RotaryInertia);
-        }
+        StressField::check(plate)?;
         let grid = |length: f64| -> Vec<f64> {
             (0..=GRID_INTERVALS)
                 .map(|i| length * i as f64 / GRID_INTERVALS as f64)
@@ -236,6 +234,14 @@ impl StressField {
             verdict,
             membrane,
         })
+    }
+
+    /// Whether the stresses of `plate` can be computed, before anything is built.
+    pub fn check(plate: &Plate) -> Result<(), StressFieldError> {
+        if plate.rotary_inertia {
+            return Err(StressFieldError::RotaryInertia);
+        }
+        Ok(())
     }
 
     pub fn verdict(&self) -> Verdict {

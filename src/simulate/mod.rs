@@ -40,8 +40,7 @@ pub struct History {
     pub peak_strain_energy: f64,
     /// Time of the first output sample at which cavitation clamped the pressure, if any.
     pub first_cavitation_s: Option<f64>,
-    /// Extra linear outputs Σ weight_k W_k (e.g. ply stresses), one series per probe, then in
-    /// large deflection the membrane forces (Nx, Ny, Nxy) at the centre ([`extra_outputs`]).
+    /// Extra linear outputs Σ weight_k W_k (e.g. ply stresses), one series per probe.
     pub extra: Vec<Vec<f64>>,
 }
 
@@ -266,6 +265,10 @@ pub struct RunControl<'a> {
     /// (the commands pass the signal flag, [`crate::files::interrupt::flag`]; none: the run
     /// is not cancelled).
     pub cancel: Option<&'a std::sync::atomic::AtomicBool>,
+    /// The observer reads the modal deflections W of every output (the stresses of
+    /// [`crate::model::stress_field`]): the run keeps its modal states at every output (no
+    /// blocked loops, which carry only the outputs' sums).
+    pub states: bool,
 }
 
 impl RunControl<'_> {
@@ -316,7 +319,7 @@ impl CheckedRun<'_> {
         self,
         extra_probes: &[Vec<f64>],
         control: RunControl,
-        observe: impl FnMut(&Sample, &[f64]) -> std::io::Result<()>,
+        observe: impl FnMut(&Sample, &[f64], &[f64]) -> std::io::Result<()>,
     ) -> Result<RunSummary, SimulationError> {
         run_checked(
             self.system,
@@ -434,10 +437,9 @@ fn first_non_finite(st: &ModalStates) -> Option<(&'static str, f64)> {
         })
 }
 
-/// Integrate `system` with `solver`, handing every output sample (and the `extra_probes`
-/// outputs Σ weight_k W_k at that instant, followed for a system in large deflection by the
-/// membrane forces (Nx, Ny, Nxy) at the plate centre \[N/m\] when any probe is asked) to
-/// `observe` as it is computed, so memory stays flat
+/// Integrate `system` with `solver`, handing every output sample, the `extra_probes` outputs
+/// Σ weight_k W_k at that instant, and the modal deflections W \[m\] (empty unless probes are
+/// asked or `control.states` is set) to `observe` as it is computed, so memory stays flat
 /// whatever the duration. The run is checked first ([`check_run`]); a non-finite state ends it
 /// with [`SimulationError::Diverged`], an interrupt (Ctrl-C) with [`SimulationError::Interrupted`].
 pub fn run(
@@ -445,19 +447,9 @@ pub fn run(
     solver: &Solver,
     extra_probes: &[Vec<f64>],
     control: RunControl,
-    observe: impl FnMut(&Sample, &[f64]) -> std::io::Result<()>,
+    observe: impl FnMut(&Sample, &[f64], &[f64]) -> std::io::Result<()>,
 ) -> Result<RunSummary, SimulationError> {
     check_run(system, solver)?.run(extra_probes, control, observe)
-}
-
-/// How many extra outputs a run of `system` with `probes` extra probes hands over: the probes,
-/// and in large deflection with any probe the membrane forces (Nx, Ny, Nxy) at the centre.
-pub fn extra_outputs(system: &ModalSystem, probes: usize) -> usize {
-    if system.membrane.is_some() && probes > 0 {
-        probes + 3
-    } else {
-        probes
-    }
 }
 
 /// [`run`] after its check.
@@ -467,11 +459,14 @@ fn run_checked(
     steps: u64,
     extra_probes: &[Vec<f64>],
     control: RunControl,
-    mut observe: impl FnMut(&Sample, &[f64]) -> std::io::Result<()>,
+    mut observe: impl FnMut(&Sample, &[f64], &[f64]) -> std::io::Result<()>,
 ) -> Result<RunSummary, SimulationError> {
     let dt = solver.time_step_s;
     let every = solver.output_every.max(1);
-    let plan = plan::plan(system, &plan_request(solver, !extra_probes.is_empty()))?;
+    let plan = plan::plan(
+        system,
+        &plan_request(solver, !extra_probes.is_empty() || control.states),
+    )?;
     let mut st = ModalStates::initial(system);
     let mut summary = RunSummary {
         peak_abs_deflection_m: 0.0,
@@ -482,9 +477,7 @@ fn run_checked(
         samples: 0,
         peak_slope_rad: system.membrane.as_ref().map(|_| 0.0),
     };
-    // The membrane forces at the centre follow the probes' values in large deflection.
-    let membrane_outputs = extra_outputs(system, extra_probes.len()) - extra_probes.len();
-    let mut extra = vec![0.0; extra_probes.len() + membrane_outputs];
+    let mut extra = vec![0.0; extra_probes.len()];
     let mut record = |observed: Observed, t: f64, summary: &mut RunSummary| {
         let (s, st) = match observed {
             Observed::States(st) => (sample(system, st, t), Some(st)),
@@ -550,14 +543,10 @@ fn run_checked(
             for (out, weights) in extra.iter_mut().zip(extra_probes) {
                 *out = weights.iter().zip(&st.w_m).map(|(a, w)| a * w).sum();
             }
-            if let (Some(membrane), 3) = (&system.membrane, membrane_outputs) {
-                let (nx, ny, nxy) = membrane.centre_forces_n_per_m(&st.w_m);
-                let k = extra_probes.len();
-                extra[k..].copy_from_slice(&[nx, ny, nxy]);
-            }
         }
         summary.samples += 1;
-        observe(&s, &extra).map_err(SimulationError::Output)?;
+        let w_m: &[f64] = st.map_or(&[], |st| &st.w_m);
+        observe(&s, &extra, w_m).map_err(SimulationError::Output)?;
         Ok(s)
     };
     let first = record(Observed::States(&st), 0.0, &mut summary)?;
@@ -825,8 +814,8 @@ pub fn simulate_with(
         + 1)
     .min(1 << 24) as usize;
     let mut samples = Vec::with_capacity(capacity);
-    let mut series = vec![Vec::with_capacity(capacity); extra_outputs(system, extra_probes.len())];
-    let summary = run(system, solver, extra_probes, control, |s, extra| {
+    let mut series = vec![Vec::with_capacity(capacity); extra_probes.len()];
+    let summary = run(system, solver, extra_probes, control, |s, extra, _| {
         samples.push(*s);
         for (v, x) in series.iter_mut().zip(extra) {
             v.push(*x);

@@ -292,38 +292,63 @@ fn a_step_too_coarse_for_the_membrane_stops_the_run() {
     );
 }
 
-/// In large deflection a run with probes hands over, after the probes' values, the membrane
-/// forces (Nx, Ny, Nxy) at the plate centre of the state at that output.
+/// A run that asks for the states hands the observer the modal deflections W of each output:
+/// the last equals the state stepped by hand, and the stress field of that W carries the
+/// membrane's share at the centre, Q̄·A⁻¹·N with the forces of the membrane itself (N/h on the
+/// isotropic plate), on top of the bending stresses.
 #[test]
-fn the_run_hands_over_the_membrane_forces_at_the_centre() {
+fn the_run_hands_over_its_states_and_the_stresses_carry_the_membrane() {
+    use undex_daa::model::stress_field::{StressField, Verdict};
     let plate = thin_steel();
     let p0 = pressure_for_linear_peak(&plate, 3.0, 3e-3);
     let system = step_system(&plate, 3, p0)
         .with_membrane(&plate, InplaneEdges::Immovable)
         .unwrap();
     let (dt, steps) = (2e-6, 600u64);
-    let probe: Vec<f64> = system.probe.clone();
-    let history = simulate(
+    let mut last_w = Vec::new();
+    let control = undex_daa::simulate::RunControl {
+        states: true,
+        ..Default::default()
+    };
+    undex_daa::simulate::run(
         &system,
         &solver(Scheme::Exact, dt, steps as f64 * dt),
-        std::slice::from_ref(&probe),
+        &[],
+        control,
+        |_, _, w| {
+            last_w = w.to_vec();
+            Ok(())
+        },
     )
     .unwrap();
-    assert_eq!(history.extra.len(), 4, "one probe and the three forces");
     // The same steps by hand.
     let mut st = ModalStates::initial(&system);
     let mut stepper = Stepper::new(Scheme::Exact, &system, dt);
     for n in 0..steps {
         stepper.step(&system, &mut st, n as f64 * dt);
     }
-    let membrane = system.membrane.as_ref().unwrap();
+    assert_eq!(last_w.len(), st.w_m.len());
+    for (a, b) in last_w.iter().zip(&st.w_m) {
+        crate::assert_abs!(*a, *b, 1e-12 * b.abs().max(1e-9));
+    }
+    let membrane = system.membrane.clone().unwrap();
     let (nx, ny, nxy) = membrane.centre_forces_n_per_m(&st.w_m);
-    let last = |k: usize| *history.extra[k].last().unwrap();
-    crate::assert_rel!(last(0), history.samples.last().unwrap().w_m, 1e-12);
-    crate::assert_rel!(last(1), nx, 1e-12);
-    crate::assert_rel!(last(2), ny, 1e-12);
-    crate::assert_abs!(last(3), nxy, 1e-9 * nx.abs());
     assert!(nx > 0.0, "immovable edges stretch the centre: Nx = {nx}");
+    let verdict = Verdict::VonMises {
+        yield_stress_pa: None,
+    };
+    let with = StressField::new(&plate, 3, verdict, Some(membrane)).unwrap();
+    let without = StressField::new(&plate, 3, verdict, None).unwrap();
+    let faces = with.faces().len();
+    let k = with.centre_point() * faces + faces - 1;
+    let (a, b) = (
+        with.stresses(&st.w_m).in_plane_pa[k],
+        without.stresses(&st.w_m).in_plane_pa[k],
+    );
+    let h = plate.thickness_m();
+    crate::assert_rel!(a[0] - b[0], nx / h, 1e-9);
+    crate::assert_rel!(a[1] - b[1], ny / h, 1e-9);
+    crate::assert_abs!(a[2] - b[2], nxy / h, 1e-9 * nx.abs() / h);
 }
 
 /// A large-deflection run polls the interrupt every 64 steps (its steps cost up to 250 µs each,

@@ -53,7 +53,10 @@ fn every_point_is_what_simulate_gives_and_deflection_falls_with_standoff() {
                 output_every: every,
                 ..solver
             };
-            let summary = run(&system, &solver, &[], RunControl::default(), |_, _| Ok(())).unwrap();
+            let summary = run(&system, &solver, &[], RunControl::default(), |_, _, _| {
+                Ok(())
+            })
+            .unwrap();
             let gap = (p.w_max_m / summary.peak_abs_deflection_m - 1.0).abs();
             assert!(
                 gap < 1e-12,
@@ -213,7 +216,10 @@ standoff = {{ from = 40.0, to = 150.0, points = 2, spacing = "log" }}
                 structure,
             )
             .unwrap();
-        let summary = run(&system, &solver, &[], RunControl::default(), |_, _| Ok(())).unwrap();
+        let summary = run(&system, &solver, &[], RunControl::default(), |_, _, _| {
+            Ok(())
+        })
+        .unwrap();
         crate::assert_rel!(p.w_max_m, summary.peak_abs_deflection_m, 1e-12);
     }
     assert!(brought_back >= 1, "{points:?}\n{linear_points:?}");

@@ -100,7 +100,7 @@ fn exact_output_interval_stepping_equals_fine_stepping_and_keeps_the_peak() {
         let mut sv = solver(Scheme::Exact, dt, duration);
         sv.output_every = every;
         let mut samples = Vec::new();
-        let summary = run_streamed(system, &sv, &[], RunControl::default(), |s, _| {
+        let summary = run_streamed(system, &sv, &[], RunControl::default(), |s, _, _| {
             samples.push(*s);
             Ok(())
         })
@@ -137,7 +137,7 @@ fn exact_output_interval_stepping_equals_fine_stepping_and_keeps_the_peak() {
                         threads,
                         ..RunControl::default()
                     };
-                    let s = run_streamed(&system, &sv, &[], control, |_, _| Ok(())).unwrap();
+                    let s = run_streamed(&system, &sv, &[], control, |_, _, _| Ok(())).unwrap();
                     (s.peak_abs_deflection_m, s.peak_time_s)
                 };
                 let every_step = peak(1);
@@ -201,7 +201,7 @@ fn exact_output_interval_stepping_equals_fine_stepping_and_keeps_the_peak() {
                 &sv,
                 std::slice::from_ref(&system.probe),
                 RunControl::default(),
-                |s, extra| {
+                |s, extra, _| {
                     with_probe.push((*s, extra[0]));
                     Ok(())
                 },
@@ -582,7 +582,7 @@ fn blocked_runs_equal_the_mode_by_mode_loop_on_one_and_two_threads() {
                 threads,
                 ..RunControl::default()
             };
-            let summary = run_streamed(&system, &sv, extra, control, |s, _| {
+            let summary = run_streamed(&system, &sv, extra, control, |s, _, _| {
                 samples.push(*s);
                 Ok(())
             })
@@ -636,7 +636,7 @@ fn a_failed_thread_start_falls_back_to_one_thread() {
                 threads,
                 ..RunControl::default()
             };
-            let summary = run_streamed(&system, &sv, &[], control, |s, _| {
+            let summary = run_streamed(&system, &sv, &[], control, |s, _, _| {
                 samples.push(*s);
                 Ok(())
             })
@@ -669,7 +669,7 @@ fn a_run_is_cancelled_through_its_run_control() {
             cancel: Some(&stop),
             ..RunControl::default()
         };
-        let r = run_streamed(&system, &sv, &[], control, |_, _| Ok(()));
+        let r = run_streamed(&system, &sv, &[], control, |_, _, _| Ok(()));
         assert!(
             matches!(r, Err(SimulationError::Interrupted { .. })),
             "{}: {r:?}",
@@ -680,7 +680,7 @@ fn a_run_is_cancelled_through_its_run_control() {
             cancel: Some(&go),
             ..RunControl::default()
         };
-        assert!(run_streamed(&system, &sv, &[], control, |_, _| Ok(())).is_ok());
+        assert!(run_streamed(&system, &sv, &[], control, |_, _, _| Ok(())).is_ok());
     }
 }
 

@@ -1,0 +1,216 @@
+//! `simulate --stresses`: the stress columns of the CSV at the plate centre, and the summary over
+//! the whole plate ([`crate::model::stress_field`]: a 9 × 9 grid, both faces of every ply, the
+//! transverse shear), both from the same modal deflections of every output row.
+//!
+//! The columns: for an isotropic plate σx, σy, τxy on the air-backed face z = +h/2 (the face
+//! in tension when the plate deflects away from the water) and their von Mises stress; for a
+//! laminate σ1, σ2, τ12 in the ply's axes of the critical ply face at the centre (the largest
+//! failure index; without strengths the outer ply's air-backed face), its index, the ply and z.
+
+use crate::model::failure::FailureCriterion;
+use crate::model::stress_field::{FieldPeak, GRID_INTERVALS, StressField, StressPeaks, Verdict};
+use crate::numfmt::sig;
+use crate::scenario::Scenario;
+use crate::simulate;
+
+/// The stress output of one run: the field, the peaks over the plate and the centre's peak.
+pub(super) struct StressOutput {
+    field: StressField,
+    pub peaks: StressPeaks,
+    /// The largest judged value of the centre columns (von Mises or failure index), and when.
+    centre_peak: (f64, f64),
+}
+
+impl StressOutput {
+    /// Refuse, before anything is built, a scenario whose stresses cannot be computed.
+    pub fn check(s: &Scenario, structure: &crate::model::daa1::Structure) -> anyhow::Result<()> {
+        Self::plate_and_verdict(s, structure).map(|_| ())
+    }
+
+    fn plate_and_verdict<'a>(
+        s: &Scenario,
+        structure: &'a crate::model::daa1::Structure,
+    ) -> anyhow::Result<(&'a crate::model::plate::Plate, u32, Verdict)> {
+        let refuse = |why: &str| anyhow::anyhow!("{}: --stresses {why}", s.file.display());
+        let crate::model::daa1::Structure::Plate {
+            plate,
+            modes_per_direction,
+            ..
+        } = structure
+        else {
+            return Err(refuse(
+                "needs a plate (structure.kind = \"plate\"): a rigid plate has no bending stress",
+            ));
+        };
+        let verdict = match s.strength {
+            Some(crate::scenario::Strength::Isotropic { yield_stress_pa }) => {
+                Verdict::VonMises { yield_stress_pa }
+            }
+            Some(crate::scenario::Strength::Laminate {
+                strengths,
+                criterion,
+            }) => Verdict::Lamina {
+                strengths,
+                criterion,
+            },
+            None => return Err(refuse("needs a plate with a material")),
+        };
+        StressField::check(plate).map_err(|e| refuse(&e.to_string()))?;
+        Ok((plate, *modes_per_direction, verdict))
+    }
+
+    /// The output of scenario `s`, whose run is `system` (in large deflection its membrane).
+    pub fn of(
+        s: &Scenario,
+        structure: &crate::model::daa1::Structure,
+        system: &crate::model::daa1::ModalSystem,
+    ) -> anyhow::Result<StressOutput> {
+        let (plate, modes_per_direction, verdict) = Self::plate_and_verdict(s, structure)?;
+        let refuse = |why: &str| anyhow::anyhow!("{}: --stresses {why}", s.file.display());
+        let field = StressField::new(plate, modes_per_direction, verdict, system.membrane.clone())
+            .map_err(|e| refuse(&e.to_string()))?;
+        Ok(StressOutput {
+            field,
+            peaks: StressPeaks::default(),
+            centre_peak: (0.0, 0.0),
+        })
+    }
+
+    pub fn header(&self) -> &'static str {
+        match self.field.verdict() {
+            Verdict::VonMises { .. } => simulate::CSV_HEADER_WITH_STRESSES,
+            Verdict::Lamina {
+                strengths: None, ..
+            } => simulate::CSV_HEADER_WITH_PLY_STRESSES,
+            Verdict::Lamina { .. } => simulate::CSV_HEADER_WITH_FAILURE,
+        }
+    }
+
+    /// The stress columns of the row at `t_s` with modal deflections `w_m`, after taking the
+    /// whole plate's stresses into the peaks.
+    pub fn extend_row(&mut self, t_s: f64, w_m: &[f64], numbers: &mut Vec<f64>) {
+        let stresses = self.field.stresses(w_m);
+        self.peaks.observe(&self.field, t_s, &stresses);
+        let faces = self.field.faces();
+        let centre = self.field.centre_point() * faces.len();
+        let at_centre = &stresses.in_plane_pa[centre..centre + faces.len()];
+        let outer = faces.len() - 1;
+        let (face, judged) = match self.field.verdict() {
+            Verdict::Lamina {
+                strengths: Some(_), ..
+            } => {
+                // The critical face: the largest index (the first of equals).
+                let (k, index) = at_centre
+                    .iter()
+                    .enumerate()
+                    .map(|(k, s)| (k, self.field.judge(s).expect("strengths given").index))
+                    .fold((0, f64::NEG_INFINITY), |best, next| {
+                        if next.1 > best.1 { next } else { best }
+                    });
+                (k, Some(index))
+            }
+            _ => (outer, self.field.judge(&at_centre[outer]).map(|f| f.index)),
+        };
+        let sigma = at_centre[face];
+        numbers.extend(sigma);
+        if let Some(value) = judged {
+            numbers.push(value);
+            if value > self.centre_peak.0 {
+                self.centre_peak = (value, t_s);
+            }
+        }
+        if matches!(self.field.verdict(), Verdict::Lamina { .. }) {
+            numbers.push((faces[face].ply + 1) as f64);
+            numbers.push(faces[face].z_m);
+        }
+    }
+
+    /// The summary lines: the largest value over the plate, where and when; the first yield or
+    /// failure or its absence; the centre's peak; the largest transverse shear.
+    pub fn summary_lines(&self, steps: u64) -> Vec<String> {
+        let grid = format!(
+            "over the plate: {n} × {n} points, both faces of every ply, at the output rows of {steps} time steps",
+            n = GRID_INTERVALS + 1
+        );
+        let place = |p: &FieldPeak| {
+            format!(
+                "at (x, y) = ({}, {}) m, ply {} at z = {} m{}, t = {} s",
+                sig(p.x_m, 4),
+                sig(p.y_m, 4),
+                p.face.ply + 1,
+                sig(p.face.z_m, 4),
+                p.mode.map_or(String::new(), |m| format!(", {}", m.label())),
+                sig(p.t_s, 4)
+            )
+        };
+        let mut lines = Vec::new();
+        let Some(peak) = self.peaks.judged else {
+            return lines;
+        };
+        match self.field.verdict() {
+            Verdict::VonMises { yield_stress_pa } => {
+                lines.push(format!(
+                    "peak von Mises stress {grid} = {} Pa {}; at the centre's air-backed face (the CSV's columns) {} Pa at t = {} s",
+                    sig(peak.value, 4),
+                    place(&peak),
+                    sig(self.centre_peak.0, 4),
+                    sig(self.centre_peak.1, 4)
+                ));
+                lines.push(match (yield_stress_pa, &self.peaks.first_failure) {
+                    (None, _) => "no structure.material.yield_stress given: stresses only, no yield verdict".into(),
+                    (Some(y), Some(first)) => format!(
+                        "warning: first yield {} (von Mises ≥ yield_stress = {} Pa): the linear elastic model does not hold beyond it",
+                        place(first),
+                        sig(y, 4)
+                    ),
+                    (Some(y), None) => format!(
+                        "no yield anywhere on the plate: the peak von Mises stress is {} of yield_stress = {} Pa",
+                        crate::numfmt::percent(peak.value / y),
+                        sig(y, 4)
+                    ),
+                });
+            }
+            Verdict::Lamina {
+                strengths: None, ..
+            } => {
+                lines.push(format!(
+                    "no lamina strengths (structure.material.xt, xc, yt, yc, s12) given: ply stresses only, no failure verdict; the largest |σ1| {grid} is {} Pa {}",
+                    sig(peak.value, 4),
+                    place(&peak)
+                ));
+            }
+            Verdict::Lamina { criterion, .. } => {
+                let name = match criterion {
+                    FailureCriterion::MaxStress => "maximum stress",
+                    FailureCriterion::TsaiWu => "Tsai–Wu",
+                    FailureCriterion::Hashin => "Hashin",
+                };
+                lines.push(format!(
+                    "peak {name} failure index {grid} = {} {}; at the centre (the CSV's columns) {} at t = {} s",
+                    sig(peak.value, 4),
+                    place(&peak),
+                    sig(self.centre_peak.0, 4),
+                    sig(self.centre_peak.1, 4)
+                ));
+                lines.push(match &self.peaks.first_failure {
+                    Some(first) => format!(
+                        "warning: first ply failure {} ({name} index ≥ 1): the linear elastic model does not hold beyond it",
+                        place(first)
+                    ),
+                    None => format!(
+                        "no ply failure anywhere on the plate: the peak {name} index is {}",
+                        sig(peak.value, 4)
+                    ),
+                });
+            }
+        }
+        if let Some(shear) = &self.peaks.transverse_shear {
+            lines.push(format!(
+                "largest transverse shear stress (the resultant of the two) {grid} = {} Pa {} (FSDT's constant value through the ply; not in the plane-stress verdict)",
+                sig(shear.value, 4),
+                place(shear)
+            ));
+        }
+        lines
+    }
+}
