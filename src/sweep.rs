@@ -9,7 +9,12 @@
 //!   to matter (Sec. 5.2.2, Fig. 10: DAA1 "works quite well for the region bounded by
 //!   τ/T0 ≥ 2.1").
 //!
-//! `sweep.csv` says which bound a point fails (`invalid_reason`). The similitude constants
+//! `sweep.csv` says which bound a point fails (`invalid_reason`). With the material's strengths
+//! (`yield_stress`, or the lamina strengths) every point also carries its stress verdict over
+//! the whole plate ([`crate::model::stress_field`]): the largest von Mises stress
+//! (`max_stress_pa`) or failure index (`max_failure_index`) and whether the panel yields or
+//! fails (`fails`), sampled [`INTERVALS_PER_PERIOD`] times per in-air fundamental period. The
+//! similitude constants
 //! (Reid 1996) carry no stated range of validity in this project's sources, so they do not enter
 //! `valid`.
 
@@ -18,6 +23,7 @@ use crate::model::daa1::ModalSystem;
 use crate::model::fluid::Fluid;
 use crate::model::plate::{MIN_DECAY_OVER_T0, Plate, SMALL_DEFLECTION_LIMIT};
 use crate::model::similitude::{SimilitudeConstants, shock_factor};
+use crate::model::stress_field::{StressField, StressPeaks, Verdict};
 use crate::simulate::{MAX_MODE_STEPS, RunControl, SimulationError, Solver};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -125,6 +131,9 @@ pub struct SweepInputs<'a> {
     /// The von Kármán membrane with these in-plane edges ([`ModalSystem::with_membrane`]);
     /// `None`: the paper's linear model.
     pub large_deflection: Option<crate::model::von_karman::InplaneEdges>,
+    /// How the stresses are judged, when the material's strengths are given (a verdict at every
+    /// point); `None`: no stresses.
+    pub stresses: Option<Verdict>,
 }
 
 /// One grid point's result.
@@ -150,6 +159,21 @@ pub struct SweepPoint {
     /// deflection bound is the moderate-rotation one, |∇w| ≤
     /// [`crate::model::von_karman::MODERATE_ROTATION_LIMIT_RAD`], instead of w_max/h ≤ 0.5.
     pub invalid_reason: Option<InvalidReason>,
+    /// The stress verdict over the whole plate, with the material's strengths.
+    pub stress: Option<PointStress>,
+}
+
+/// The stress verdict of one grid point ([`crate::model::stress_field::StressPeaks`] over the
+/// point's run).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointStress {
+    /// The largest von Mises stress \[Pa\] (isotropic) or failure index (laminate) over the
+    /// plate's grid, every ply face and the sampled instants.
+    pub max_judged: f64,
+    /// max_judged as a fraction of failure: von Mises / yield_stress, or the index itself.
+    pub failure_ratio: f64,
+    /// The panel yields or a ply fails (failure_ratio ≥ 1).
+    pub fails: bool,
 }
 
 impl SweepPoint {
@@ -169,6 +193,8 @@ pub enum SweepError {
         #[source]
         source: SimulationError,
     },
+    #[error("the stress verdict of the sweep: {0}")]
+    Stresses(#[from] crate::model::stress_field::StressFieldError),
     #[error(
         "this sweep needs {total:.3e} mode-steps ({points} points × {per_point:.3e} each), more than the limit of {MAX_MODE_STEPS:e} (about two minutes): lower sweep.charge_mass.points or sweep.standoff.points, or lighten each point (raise solver.time_step or solver.output_every with scheme = \"exact\", shorten solver.duration, lower structure.modes)"
     )]
@@ -184,8 +210,42 @@ pub fn point(
     inputs: &SweepInputs,
     charge_mass_kg: f64,
     standoff_m: f64,
-) -> Result<SweepPoint, SimulationError> {
-    point_with(inputs, None, charge_mass_kg, standoff_m)
+) -> Result<SweepPoint, SweepError> {
+    let field = stress_field(inputs)?;
+    point_with(inputs, None, field.as_ref(), charge_mass_kg, standoff_m).map_err(|source| {
+        SweepError::Point {
+            charge_mass_kg,
+            standoff_m,
+            source,
+        }
+    })
+}
+
+/// The stress field of the sweep's plate, when its stresses are judged (built once: it depends
+/// on the plate alone; in large deflection with the membrane of the same plate and modes).
+fn stress_field(inputs: &SweepInputs) -> Result<Option<StressField>, SweepError> {
+    let Some(verdict) = inputs.stresses else {
+        return Ok(None);
+    };
+    StressField::check(inputs.plate)?;
+    let membrane = match inputs.large_deflection {
+        Some(edges) => Some(std::sync::Arc::new(
+            crate::model::von_karman::VonKarman::new(
+                &inputs.plate.basis(),
+                &inputs.plate.laminate.membrane_stiffness(),
+                &crate::model::basis::odd_modes(inputs.modes_per_direction),
+                edges,
+            )
+            .map_err(crate::model::stress_field::StressFieldError::from)?,
+        )),
+        None => None,
+    };
+    Ok(Some(StressField::new(
+        inputs.plate,
+        inputs.modes_per_direction,
+        verdict,
+        membrane,
+    )?))
 }
 
 /// [`point`] with the plate's exact added mass already computed (`exact`, for the `rayleigh`
@@ -241,30 +301,26 @@ pub const INTERVALS_PER_PERIOD: f64 = 64.0;
 pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
     let solver = &inputs.solver;
     let steps = crate::simulate::step_count(solver.time_step_s, solver.duration_s).max(1);
+    let every = steps_per_interval(inputs, steps);
     // Large deflection steps every Δt whatever the output interval (the membrane's kicks), and
-    // takes its peak and slope over the steps: one output, at the end.
+    // takes its peak and slope over the steps: one output, at the end, or with stresses one
+    // every interval (the stresses are sampled at the outputs).
     if solver.scheme != crate::schemes::Scheme::Exact
         || solver.cavitation
         || inputs.large_deflection.is_some()
     {
         return SweepInputs {
             solver: Solver {
-                output_every: steps,
+                output_every: if inputs.stresses.is_some() {
+                    every
+                } else {
+                    steps
+                },
                 ..*solver
             },
             ..inputs.clone()
         };
     }
-    // In air, ω² = K_mn/ms (Eq. (18)); the slowest of the scenario's modes.
-    let slowest = crate::model::basis::odd_modes(inputs.modes_per_direction)
-        .iter()
-        .map(|&m| {
-            (inputs.plate.modal_stiffness_n_per_m3(m) / inputs.plate.areal_mass_kg_per_m2()).sqrt()
-        })
-        .fold(f64::INFINITY, f64::min);
-    let period_s = 2.0 * std::f64::consts::PI / slowest;
-    let every = (period_s / INTERVALS_PER_PERIOD / solver.time_step_s).floor();
-    let every = if every.is_finite() { every as u64 } else { 1 }.clamp(1, steps);
     SweepInputs {
         solver: Solver {
             output_every: every,
@@ -275,24 +331,56 @@ pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
     }
 }
 
+/// Steps of Δt in 1/[`INTERVALS_PER_PERIOD`] of the in-air fundamental period (at least one,
+/// at most the run's `steps`).
+fn steps_per_interval(inputs: &SweepInputs, steps: u64) -> u64 {
+    let solver = &inputs.solver;
+    // In air, ω² = K_mn/ms (Eq. (18)); the slowest of the scenario's modes.
+    let slowest = crate::model::basis::odd_modes(inputs.modes_per_direction)
+        .iter()
+        .map(|&m| {
+            (inputs.plate.modal_stiffness_n_per_m3(m) / inputs.plate.areal_mass_kg_per_m2()).sqrt()
+        })
+        .fold(f64::INFINITY, f64::min);
+    let period_s = 2.0 * std::f64::consts::PI / slowest;
+    let every = (period_s / INTERVALS_PER_PERIOD / solver.time_step_s).floor();
+    if every.is_finite() { every as u64 } else { 1 }.clamp(1, steps)
+}
+
 fn point_with(
     inputs: &SweepInputs,
     exact: Option<&crate::model::rayleigh::ModalAddedMass>,
+    field: Option<&StressField>,
     charge_mass_kg: f64,
     standoff_m: f64,
 ) -> Result<SweepPoint, SimulationError> {
     let wave = inputs.constants.wave(charge_mass_kg, standoff_m);
     let system = point_system(inputs, exact, wave)?;
+    let mut peaks = StressPeaks::default();
     let summary = crate::simulate::run(
         &system,
         &inputs.solver,
         &[],
         RunControl {
             cancel: Some(crate::files::interrupt::flag()),
+            states: field.is_some(),
             ..RunControl::default()
         },
-        |_, _, _| Ok(()),
+        |sample, _, w_m| {
+            if let Some(field) = field {
+                peaks.observe(field, sample.t_s, &field.stresses(w_m));
+            }
+            Ok(())
+        },
     )?;
+    let stress = field.and_then(|field| {
+        let max_judged = peaks.judged?.value;
+        Some(PointStress {
+            max_judged,
+            failure_ratio: field.failure_ratio(max_judged),
+            fails: peaks.fails(),
+        })
+    });
     let decay_time_s = wave.decay_time_s();
     let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();
     let tau_over_t0 = decay_time_s / inputs.plate.reference_period_t0_s();
@@ -318,6 +406,7 @@ fn point_with(
         tau_over_t0,
         largest_slope_rad: summary.peak_slope_rad,
         invalid_reason,
+        stress,
     })
 }
 
@@ -358,6 +447,7 @@ pub fn run(
         });
     }
     let exact = needs_exact.then(exact_added_mass);
+    let field = stress_field(inputs)?;
     let inputs = &stepping;
     let done = AtomicUsize::new(0);
     // After a point fails no further point is started.
@@ -368,7 +458,7 @@ pub fn run(
         let result = if crate::files::interrupt::requested() {
             Err(SimulationError::Interrupted { t_s: 0.0 })
         } else {
-            point_with(inputs, exact.as_ref(), c, r)
+            point_with(inputs, exact.as_ref(), field.as_ref(), c, r)
         }
         .map_err(|source| SweepError::Point {
             charge_mass_kg: c,
@@ -401,6 +491,18 @@ fn point_work_mode_steps(inputs: &SweepInputs) -> f64 {
         ) + inputs.large_deflection.map_or(0.0, |_| {
             crate::model::von_karman::work_mode_steps_of_odd_modes(inputs.modes_per_direction)
         }))
+        + inputs.stresses.map_or(0.0, |_| {
+            // One whole-plate evaluation per output (and the membrane's forces there).
+            (steps / solver.output_every.max(1) as f64).ceil()
+                * (crate::model::stress_field::work_mode_steps(
+                    inputs.modes_per_direction,
+                    inputs.plate.laminate.angles_deg.len(),
+                ) + inputs.large_deflection.map_or(0.0, |_| {
+                    crate::model::von_karman::work_mode_steps_of_odd_modes(
+                        inputs.modes_per_direction,
+                    )
+                }))
+        })
 }
 
 /// Header of `sweep.csv`.
@@ -408,6 +510,11 @@ pub const CSV_HEADER: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_t
 
 /// Header of the `sweep.csv` of a large-deflection sweep: the largest slope after w_max/h.
 pub const CSV_HEADER_LARGE_DEFLECTION: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,largest_slope_rad,tau_over_t0,valid,invalid_reason";
+
+/// The columns a sweep with stresses appends to its header: an isotropic plate's von Mises
+/// stress and its fraction of yield_stress, or a laminate's failure index; then `fails`.
+pub const CSV_STRESS_COLUMNS: &str = "max_stress_pa,stress_over_yield,fails";
+pub const CSV_FAILURE_COLUMNS: &str = "max_failure_index,fails";
 
 impl SweepPoint {
     /// The `invalid_reason` cell: "large_deflection" (w_max/h > 0.5, the linear model) or
@@ -421,16 +528,23 @@ impl SweepPoint {
     }
 }
 
-/// `sweep.csv`: the header and one row per point (ten significant digits).
-pub fn to_csv(points: &[SweepPoint]) -> String {
+/// `sweep.csv`: the header and one row per point (ten significant digits); with `stresses`,
+/// the verdict's columns last.
+pub fn to_csv(points: &[SweepPoint], stresses: Option<Verdict>) -> String {
     use crate::numfmt::sig10;
     let large = points.iter().any(|p| p.largest_slope_rad.is_some());
+    let base = if large {
+        CSV_HEADER_LARGE_DEFLECTION
+    } else {
+        CSV_HEADER
+    };
+    let header = match stresses {
+        None => base.to_string(),
+        Some(Verdict::VonMises { .. }) => format!("{base},{CSV_STRESS_COLUMNS}"),
+        Some(Verdict::Lamina { .. }) => format!("{base},{CSV_FAILURE_COLUMNS}"),
+    };
     crate::export::to_string(
-        if large {
-            CSV_HEADER_LARGE_DEFLECTION
-        } else {
-            CSV_HEADER
-        },
+        &header,
         points.iter().map(|p| {
             let mut numbers = vec![
                 p.charge_mass_kg,
@@ -450,6 +564,13 @@ pub fn to_csv(points: &[SweepPoint]) -> String {
             let mut cells: Vec<String> = numbers.into_iter().map(sig10).collect();
             cells.push(p.valid().to_string());
             cells.push(p.invalid_label().to_string());
+            if let (Some(verdict), Some(st)) = (stresses, p.stress) {
+                cells.push(sig10(st.max_judged));
+                if matches!(verdict, Verdict::VonMises { .. }) {
+                    cells.push(sig10(st.failure_ratio));
+                }
+                cells.push(st.fails.to_string());
+            }
             cells
         }),
     )

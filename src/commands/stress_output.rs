@@ -42,19 +42,9 @@ impl StressOutput {
                 "needs a plate (structure.kind = \"plate\"): a rigid plate has no bending stress",
             ));
         };
-        let verdict = match s.strength {
-            Some(crate::scenario::Strength::Isotropic { yield_stress_pa }) => {
-                Verdict::VonMises { yield_stress_pa }
-            }
-            Some(crate::scenario::Strength::Laminate {
-                strengths,
-                criterion,
-            }) => Verdict::Lamina {
-                strengths,
-                criterion,
-            },
-            None => return Err(refuse("needs a plate with a material")),
-        };
+        let verdict = s
+            .stress_verdict()
+            .ok_or_else(|| refuse("needs a plate with a material"))?;
         StressField::check(plate).map_err(|e| refuse(&e.to_string()))?;
         Ok((plate, *modes_per_direction, verdict))
     }

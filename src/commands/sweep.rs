@@ -35,11 +35,18 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> anyhow::Resu
     let files = vec![
         (
             PathBuf::from("sweep.csv"),
-            crate::sweep::to_csv(&points).into_bytes(),
+            crate::sweep::to_csv(&points, inputs.stresses).into_bytes(),
         ),
         (
             PathBuf::from("sweep.svg"),
-            crate::report::sweep_map::sweep_svg(&points, &charges, &standoffs, &title).into_bytes(),
+            crate::report::sweep_map::sweep_svg(
+                &points,
+                &charges,
+                &standoffs,
+                &title,
+                inputs.stresses.map(failure_label).as_deref(),
+            )
+            .into_bytes(),
         ),
     ];
     let w = owned_folder::write_folder(dir, owned_folder::SWEEP_MARKER, "sweep", &files)?;
@@ -68,5 +75,39 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> anyhow::Resu
         sig(started.elapsed().as_secs_f64(), 3),
         w.folder.display()
     ));
+    match inputs.stresses {
+        Some(verdict) => {
+            let fails = points
+                .iter()
+                .filter(|p| p.stress.is_some_and(|st| st.fails))
+                .count();
+            console.say(&format!(
+                "{fails} of {total} points fail ({}) somewhere on the plate ({n} × {n} points, every ply face, sampled {} times per in-air fundamental period); the map draws the failure boundary",
+                failure_label(verdict),
+                crate::sweep::INTERVALS_PER_PERIOD,
+                n = crate::model::stress_field::GRID_INTERVALS + 1
+            ));
+        }
+        None => console.say(
+            "no strengths in structure.material (yield_stress, or xt, xc, yt, yc, s12): the map has no stress verdict",
+        ),
+    }
     Ok(())
+}
+
+/// What failing means for `verdict`, for the console and the map's legend.
+fn failure_label(verdict: crate::model::stress_field::Verdict) -> String {
+    use crate::model::failure::FailureCriterion;
+    use crate::model::stress_field::Verdict;
+    match verdict {
+        Verdict::VonMises { .. } => "von Mises ≥ yield".into(),
+        Verdict::Lamina { criterion, .. } => format!(
+            "{} index ≥ 1",
+            match criterion {
+                FailureCriterion::MaxStress => "maximum-stress",
+                FailureCriterion::TsaiWu => "Tsai–Wu",
+                FailureCriterion::Hashin => "Hashin",
+            }
+        ),
+    }
 }

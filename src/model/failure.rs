@@ -91,44 +91,190 @@ pub fn failure_index(
     strengths: &LaminaStrengths,
     stress: &PlyStress,
 ) -> Result<FailureIndex, FailureError> {
-    match criterion {
-        FailureCriterion::MaxStress => Ok(max_stress(strengths, stress)),
-        FailureCriterion::TsaiWu => Ok(FailureIndex {
-            index: tsai_wu(strengths, stress),
-            mode: None,
-        }),
-        FailureCriterion::Hashin => hashin(strengths, stress),
-    }
+    Ok(PreparedCriterion::new(criterion, strengths)?.index(stress))
 }
 
-fn max_stress(s: &LaminaStrengths, p: &PlyStress) -> FailureIndex {
-    let (fibre, fibre_mode) = if p.sigma_1_pa >= 0.0 {
-        (p.sigma_1_pa / s.xt_pa, FailureMode::FibreTension)
-    } else {
-        (-p.sigma_1_pa / s.xc_pa, FailureMode::FibreCompression)
-    };
-    let (matrix, matrix_mode) = if p.sigma_2_pa >= 0.0 {
-        (p.sigma_2_pa / s.yt_pa, FailureMode::MatrixTension)
-    } else {
-        (-p.sigma_2_pa / s.yc_pa, FailureMode::MatrixCompression)
-    };
-    let shear = p.tau_12_pa.abs() / s.s12_pa;
-    let (index, mode) = [
-        (fibre, fibre_mode),
-        (matrix, matrix_mode),
-        (shear, FailureMode::Shear),
-    ]
-    .into_iter()
-    .fold((0.0, FailureMode::FibreTension), |best, candidate| {
-        if candidate.0 > best.0 {
-            candidate
-        } else {
-            best
+/// A criterion with its strengths' reciprocals and Tsai–Wu's coefficients computed once, for
+/// the many evaluations of a whole-plate stress field ([`crate::model::stress_field`]);
+/// [`failure_index`] is one evaluation of it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedCriterion {
+    criterion: FailureCriterion,
+    /// 1/Xt, 1/Xc, 1/Yt, 1/Yc, 1/S12.
+    inv_xt: f64,
+    inv_xc: f64,
+    inv_yt: f64,
+    inv_yc: f64,
+    inv_s12: f64,
+    /// Tsai–Wu: F1, F2, F11, F22, F66, F12.
+    f1: f64,
+    f2: f64,
+    f11: f64,
+    f22: f64,
+    f66: f64,
+    f12: f64,
+    /// Hashin's matrix compression: 1/(2 S23) and [(Yc/(2 S23))² − 1]/Yc (NaN without S23,
+    /// refused by [`PreparedCriterion::new`] for Hashin).
+    inv_2s23: f64,
+    matrix_compression_linear: f64,
+}
+
+impl PreparedCriterion {
+    pub fn new(
+        criterion: FailureCriterion,
+        s: &LaminaStrengths,
+    ) -> Result<PreparedCriterion, FailureError> {
+        if criterion == FailureCriterion::Hashin && s.s23_pa.is_none() {
+            return Err(FailureError::MissingS23);
         }
-    });
-    FailureIndex {
-        index,
-        mode: Some(mode),
+        let s23 = s.s23_pa.unwrap_or(f64::NAN);
+        let f11 = 1.0 / (s.xt_pa * s.xc_pa);
+        let f22 = 1.0 / (s.yt_pa * s.yc_pa);
+        Ok(PreparedCriterion {
+            criterion,
+            inv_xt: 1.0 / s.xt_pa,
+            inv_xc: 1.0 / s.xc_pa,
+            inv_yt: 1.0 / s.yt_pa,
+            inv_yc: 1.0 / s.yc_pa,
+            inv_s12: 1.0 / s.s12_pa,
+            f1: 1.0 / s.xt_pa - 1.0 / s.xc_pa,
+            f2: 1.0 / s.yt_pa - 1.0 / s.yc_pa,
+            f11,
+            f22,
+            f66: 1.0 / (s.s12_pa * s.s12_pa),
+            f12: -0.5 * (f11 * f22).sqrt(),
+            inv_2s23: 1.0 / (2.0 * s23),
+            matrix_compression_linear: ((s.yc_pa / (2.0 * s23)).powi(2) - 1.0) / s.yc_pa,
+        })
+    }
+
+    /// The index of the criterion for `stress`.
+    pub fn index(&self, stress: &PlyStress) -> FailureIndex {
+        match self.criterion {
+            FailureCriterion::MaxStress => self.max_stress(stress),
+            FailureCriterion::TsaiWu => FailureIndex {
+                index: self.tsai_wu(stress),
+                mode: None,
+            },
+            FailureCriterion::Hashin => self.hashin(stress),
+        }
+    }
+
+    /// The index of the criterion for `stress` when it is at least `floor` (≥ 0), else `None`:
+    /// the same value as [`PreparedCriterion::index`], with the square root of a quadratic
+    /// criterion taken only past the floor (1/R ≥ m ⟺ a + b·m ≥ m² for a R² + b R = 1,
+    /// a ≥ 0).
+    pub fn index_above(&self, stress: &PlyStress, floor: f64) -> Option<FailureIndex> {
+        let above = |a: f64, b: f64| floor <= 0.0 || a + b * floor >= floor * floor;
+        let (s1, s2, t) = (stress.sigma_1_pa, stress.sigma_2_pa, stress.tau_12_pa);
+        let may_exceed = match self.criterion {
+            FailureCriterion::MaxStress => true,
+            FailureCriterion::TsaiWu => above(
+                self.f11 * s1 * s1
+                    + self.f22 * s2 * s2
+                    + self.f66 * t * t
+                    + 2.0 * self.f12 * s1 * s2,
+                self.f1 * s1 + self.f2 * s2,
+            ),
+            FailureCriterion::Hashin => {
+                let shear = (t * self.inv_s12).powi(2);
+                let fibre = if s1 >= 0.0 {
+                    (s1 * self.inv_xt).powi(2) + shear
+                } else {
+                    (s1 * self.inv_xc).powi(2)
+                };
+                let matrix = if s2 >= 0.0 {
+                    above((s2 * self.inv_yt).powi(2) + shear, 0.0)
+                } else {
+                    above(
+                        (s2 * self.inv_2s23).powi(2) + shear,
+                        self.matrix_compression_linear * s2,
+                    )
+                };
+                above(fibre, 0.0) || matrix
+            }
+        };
+        if !may_exceed {
+            return None;
+        }
+        let index = self.index(stress);
+        (index.index >= floor).then_some(index)
+    }
+
+    fn max_stress(&self, p: &PlyStress) -> FailureIndex {
+        let (fibre, fibre_mode) = if p.sigma_1_pa >= 0.0 {
+            (p.sigma_1_pa * self.inv_xt, FailureMode::FibreTension)
+        } else {
+            (-p.sigma_1_pa * self.inv_xc, FailureMode::FibreCompression)
+        };
+        let (matrix, matrix_mode) = if p.sigma_2_pa >= 0.0 {
+            (p.sigma_2_pa * self.inv_yt, FailureMode::MatrixTension)
+        } else {
+            (-p.sigma_2_pa * self.inv_yc, FailureMode::MatrixCompression)
+        };
+        let shear = p.tau_12_pa.abs() * self.inv_s12;
+        let (index, mode) = [
+            (fibre, fibre_mode),
+            (matrix, matrix_mode),
+            (shear, FailureMode::Shear),
+        ]
+        .into_iter()
+        .fold((0.0, FailureMode::FibreTension), |best, candidate| {
+            if candidate.0 > best.0 {
+                candidate
+            } else {
+                best
+            }
+        });
+        FailureIndex {
+            index,
+            mode: Some(mode),
+        }
+    }
+
+    fn tsai_wu(&self, p: &PlyStress) -> f64 {
+        let (s1, s2, t) = (p.sigma_1_pa, p.sigma_2_pa, p.tau_12_pa);
+        let a =
+            self.f11 * s1 * s1 + self.f22 * s2 * s2 + self.f66 * t * t + 2.0 * self.f12 * s1 * s2;
+        let b = self.f1 * s1 + self.f2 * s2;
+        index_of_quadratic(a, b)
+    }
+
+    fn hashin(&self, p: &PlyStress) -> FailureIndex {
+        let (s1, s2, t) = (p.sigma_1_pa, p.sigma_2_pa, p.tau_12_pa);
+        let shear = (t * self.inv_s12).powi(2);
+        let (fibre, fibre_mode) = if s1 >= 0.0 {
+            (
+                index_of_quadratic((s1 * self.inv_xt).powi(2) + shear, 0.0),
+                FailureMode::FibreTension,
+            )
+        } else {
+            (
+                index_of_quadratic((s1 * self.inv_xc).powi(2), 0.0),
+                FailureMode::FibreCompression,
+            )
+        };
+        let (matrix, matrix_mode) = if s2 >= 0.0 {
+            (
+                index_of_quadratic((s2 * self.inv_yt).powi(2) + shear, 0.0),
+                FailureMode::MatrixTension,
+            )
+        } else {
+            let a = (s2 * self.inv_2s23).powi(2) + shear;
+            let b = self.matrix_compression_linear * s2;
+            (index_of_quadratic(a, b), FailureMode::MatrixCompression)
+        };
+        if fibre >= matrix {
+            FailureIndex {
+                index: fibre,
+                mode: Some(fibre_mode),
+            }
+        } else {
+            FailureIndex {
+                index: matrix,
+                mode: Some(matrix_mode),
+            }
+        }
     }
 }
 
@@ -140,57 +286,6 @@ fn index_of_quadratic(a: f64, b: f64) -> f64 {
     }
     // R = (−b + √(b² + 4a)) / (2a), so 1/R = (b + √(b² + 4a)) / 2.
     (b + (b * b + 4.0 * a).sqrt()) / 2.0
-}
-
-fn tsai_wu(s: &LaminaStrengths, p: &PlyStress) -> f64 {
-    let f1 = 1.0 / s.xt_pa - 1.0 / s.xc_pa;
-    let f2 = 1.0 / s.yt_pa - 1.0 / s.yc_pa;
-    let f11 = 1.0 / (s.xt_pa * s.xc_pa);
-    let f22 = 1.0 / (s.yt_pa * s.yc_pa);
-    let f66 = 1.0 / (s.s12_pa * s.s12_pa);
-    let f12 = -0.5 * (f11 * f22).sqrt();
-    let (s1, s2, t) = (p.sigma_1_pa, p.sigma_2_pa, p.tau_12_pa);
-    let a = f11 * s1 * s1 + f22 * s2 * s2 + f66 * t * t + 2.0 * f12 * s1 * s2;
-    let b = f1 * s1 + f2 * s2;
-    index_of_quadratic(a, b)
-}
-
-fn hashin(s: &LaminaStrengths, p: &PlyStress) -> Result<FailureIndex, FailureError> {
-    let (s1, s2, t) = (p.sigma_1_pa, p.sigma_2_pa, p.tau_12_pa);
-    let shear = (t / s.s12_pa).powi(2);
-    let (fibre, fibre_mode) = if s1 >= 0.0 {
-        (
-            index_of_quadratic((s1 / s.xt_pa).powi(2) + shear, 0.0),
-            FailureMode::FibreTension,
-        )
-    } else {
-        (
-            index_of_quadratic((s1 / s.xc_pa).powi(2), 0.0),
-            FailureMode::FibreCompression,
-        )
-    };
-    let (matrix, matrix_mode) = if s2 >= 0.0 {
-        (
-            index_of_quadratic((s2 / s.yt_pa).powi(2) + shear, 0.0),
-            FailureMode::MatrixTension,
-        )
-    } else {
-        let s23 = s.s23_pa.ok_or(FailureError::MissingS23)?;
-        let a = (s2 / (2.0 * s23)).powi(2) + shear;
-        let b = ((s.yc_pa / (2.0 * s23)).powi(2) - 1.0) * s2 / s.yc_pa;
-        (index_of_quadratic(a, b), FailureMode::MatrixCompression)
-    };
-    Ok(if fibre >= matrix {
-        FailureIndex {
-            index: fibre,
-            mode: Some(fibre_mode),
-        }
-    } else {
-        FailureIndex {
-            index: matrix,
-            mode: Some(matrix_mode),
-        }
-    })
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! The stresses over the whole plate, beyond the paper's centre stresses of Fig. 11 (Sec. 6:
 //! "the current formulations can be readily extended to analyze stresses and strains"): on a
 //! grid of (K + 1) × (K + 1) points (K = [`GRID_INTERVALS`], edges, corners and the centre
-//! included), on both faces of every ply, with the transverse shear of FSDT. Each state W of a
+//! included), on both faces of every ply (an interface between two plies of the same angle
+//! once), with the transverse shear of FSDT. Each state W of a
 //! run gives the in-plane stresses of every ply face, and [`StressPeaks`] keeps the largest von
 //! Mises stress (isotropic) or failure index (laminate, [`crate::model::failure`]), where and
 //! when, and the first yield or failure.
@@ -19,7 +20,8 @@
 //! largest resultant √(τ13² + τ23²) separately.
 
 use crate::model::failure::{
-    FailureCriterion, FailureIndex, FailureMode, LaminaStrengths, PlyStress, failure_index,
+    FailureCriterion, FailureError, FailureIndex, FailureMode, LaminaStrengths, PlyStress,
+    PreparedCriterion,
 };
 use crate::model::navier::{navier_matrix, rotations_per_deflection};
 use crate::model::plate::{Plate, odd_modes};
@@ -83,6 +85,8 @@ pub struct StressField {
     faces: Vec<Face>,
     maps: Vec<FaceMaps>,
     verdict: Verdict,
+    /// The laminate's criterion, prepared once (with strengths).
+    prepared: Option<PreparedCriterion>,
     /// In large deflection, the membrane and its synthesis tables at the grid points.
     membrane: Option<(Arc<VonKarman>, ForceTables)>,
 }
@@ -104,6 +108,8 @@ pub enum StressFieldError {
     RotaryInertia,
     #[error("the membrane of large deflection: {0}")]
     Membrane(#[from] crate::model::von_karman::MembraneError),
+    #[error("the failure criterion: {0}")]
+    Criterion(#[from] FailureError),
 }
 
 impl StressField {
@@ -165,15 +171,17 @@ impl StressField {
         }
         let laminate = &plate.laminate;
         let z = laminate.interfaces_m();
-        let faces: Vec<Face> = (0..laminate.angles_deg.len())
+        // Both faces of every ply, but an interface between two plies of the same angle once
+        // (the same Q̄ at the same z: the same stresses), as the lower ply's upper face.
+        let angles = &laminate.angles_deg;
+        let faces: Vec<Face> = (0..angles.len())
             .flat_map(|ply| {
-                [
-                    Face { ply, z_m: z[ply] },
-                    Face {
-                        ply,
-                        z_m: z[ply + 1],
-                    },
-                ]
+                let bottom = (ply == 0 || angles[ply - 1] != angles[ply])
+                    .then_some(Face { ply, z_m: z[ply] });
+                bottom.into_iter().chain([Face {
+                    ply,
+                    z_m: z[ply + 1],
+                }])
             })
             .collect();
         let compliance = match &membrane {
@@ -224,6 +232,13 @@ impl StressField {
             let tables = m.force_tables(&xs_m, &ys_m);
             (m, tables)
         });
+        let prepared = match verdict {
+            Verdict::Lamina {
+                strengths: Some(strengths),
+                criterion,
+            } => Some(PreparedCriterion::new(criterion, &strengths)?),
+            _ => None,
+        };
         Ok(StressField {
             xs_m,
             ys_m,
@@ -232,6 +247,7 @@ impl StressField {
             faces,
             maps,
             verdict,
+            prepared,
             membrane,
         })
     }
@@ -279,7 +295,7 @@ impl StressField {
         let faces = self.faces.len();
         let mut in_plane = Vec::with_capacity(self.points() * faces);
         let mut transverse = Vec::with_capacity(self.points() * faces);
-        let dot = |row: &[f64]| row.iter().zip(w_m).map(|(a, w)| a * w).sum::<f64>();
+        let dot = |row: &[f64]| dot(row, w_m);
         for point in 0..self.points() {
             let block = &self.weights[point * 5 * self.modes..(point + 1) * 5 * self.modes];
             let field: [f64; 5] =
@@ -322,24 +338,63 @@ impl StressField {
                 index: crate::model::stress::von_mises_pa(stress[0], stress[1], stress[2]),
                 mode: None,
             }),
-            Verdict::Lamina {
-                strengths: Some(strengths),
-                criterion,
-            } => Some(
-                failure_index(
-                    criterion,
-                    &strengths,
+            Verdict::Lamina { .. } => self.prepared.map(|c| {
+                c.index(&PlyStress {
+                    sigma_1_pa: stress[0],
+                    sigma_2_pa: stress[1],
+                    tau_12_pa: stress[2],
+                })
+            }),
+        }
+    }
+
+    /// [`StressField::judge`] when the judged value is at least `floor` (≥ 0), else `None`,
+    /// without its square root below the floor; a laminate without strengths is judged by
+    /// |σ1|.
+    pub fn judge_above(&self, stress: &[f64; 3], floor: f64) -> Option<FailureIndex> {
+        match self.verdict {
+            Verdict::VonMises { .. } => {
+                let (x, y, t) = (stress[0], stress[1], stress[2]);
+                let square = x * x - x * y + y * y + 3.0 * t * t;
+                (square >= floor * floor).then(|| FailureIndex {
+                    index: square.sqrt(),
+                    mode: None,
+                })
+            }
+            Verdict::Lamina { .. } => match &self.prepared {
+                Some(c) => c.index_above(
                     &PlyStress {
                         sigma_1_pa: stress[0],
                         sigma_2_pa: stress[1],
                         tau_12_pa: stress[2],
                     },
-                )
-                .expect("s23 is required with Hashin when the scenario is read"),
-            ),
-            Verdict::Lamina {
-                strengths: None, ..
-            } => None,
+                    floor,
+                ),
+                None => (stress[0].abs() >= floor).then(|| FailureIndex {
+                    index: stress[0].abs(),
+                    mode: None,
+                }),
+            },
+        }
+    }
+
+    /// The judged value at which the plate fails: the yield stress \[Pa\] or an index of 1;
+    /// `None` without strengths.
+    pub fn failure_threshold(&self) -> Option<f64> {
+        match self.verdict {
+            Verdict::VonMises { yield_stress_pa } => yield_stress_pa,
+            Verdict::Lamina { strengths, .. } => strengths.map(|_| 1.0),
+        }
+    }
+
+    /// A judged value as a fraction of failure: von Mises / yield stress, or the failure index
+    /// itself (NaN without strengths).
+    pub fn failure_ratio(&self, judged: f64) -> f64 {
+        match self.verdict {
+            Verdict::VonMises { yield_stress_pa } => {
+                yield_stress_pa.map_or(f64::NAN, |y| judged / y)
+            }
+            Verdict::Lamina { strengths, .. } => strengths.map_or(f64::NAN, |_| judged),
         }
     }
 
@@ -350,6 +405,33 @@ impl StressField {
             Verdict::Lamina { strengths, .. } => strengths.is_some() && judged >= 1.0,
         }
     }
+}
+
+/// The work of one whole-plate evaluation ([`StressField::stresses`] and
+/// [`StressPeaks::observe`]) in mode-steps (the unit of [`crate::simulate::MAX_MODE_STEPS`],
+/// about a nanosecond): five sums over the modes per grid point, and about 30 operations per
+/// point and ply face for its stresses and criterion.
+pub fn work_mode_steps(per_direction: u32, plies: usize) -> f64 {
+    let points = ((GRID_INTERVALS + 1) * (GRID_INTERVALS + 1)) as f64;
+    points * (5.0 * per_direction.pow(2) as f64 + 30.0 * (2 * plies) as f64)
+}
+
+/// Σ a_k b_k in four interleaved partial sums (independent chains the compiler vectorises).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut partial = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in a4.zip(b4) {
+        for i in 0..4 {
+            partial[i] += x[i] * y[i];
+        }
+    }
+    (partial[0] + partial[1]) + (partial[2] + partial[3]) + tail
 }
 
 fn multiply(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
@@ -386,6 +468,7 @@ impl StressPeaks {
     pub fn observe(&mut self, field: &StressField, t_s: f64, stresses: &FieldStresses) {
         self.samples += 1;
         let faces = field.faces.len();
+        let threshold = field.failure_threshold();
         let mut first_here: Option<FieldPeak> = None;
         for (k, (sigma, tau)) in stresses
             .in_plane_pa
@@ -403,22 +486,30 @@ impl StressPeaks {
                 face,
                 mode,
             };
-            let judged = field.judge(sigma).unwrap_or(FailureIndex {
-                index: sigma[0].abs(),
-                mode: None,
-            });
-            if self.judged.is_none_or(|p| judged.index > p.value) {
-                self.judged = Some(at(judged.index, judged.mode));
+            // Only a value that may beat the largest so far, or be this instant's largest
+            // failure while none is known, is evaluated in full.
+            let floor_judged = self.judged.map_or(0.0, |p| p.value);
+            let floor_failure = match (self.first_failure, threshold) {
+                (None, Some(threshold)) => first_here.map_or(threshold, |p| p.value),
+                _ => f64::INFINITY,
+            };
+            if let Some(judged) = field.judge_above(sigma, floor_judged.min(floor_failure)) {
+                if self.judged.is_none_or(|p| judged.index > p.value) {
+                    self.judged = Some(at(judged.index, judged.mode));
+                }
+                if self.first_failure.is_none()
+                    && field.fails(judged.index)
+                    && first_here.is_none_or(|p| judged.index > p.value)
+                {
+                    first_here = Some(at(judged.index, judged.mode));
+                }
             }
-            if self.first_failure.is_none()
-                && field.fails(judged.index)
-                && first_here.is_none_or(|p| judged.index > p.value)
+            let shear_sq = tau[0] * tau[0] + tau[1] * tau[1];
+            if self
+                .transverse_shear
+                .is_none_or(|p| shear_sq > p.value * p.value)
             {
-                first_here = Some(at(judged.index, judged.mode));
-            }
-            let shear = tau[0].hypot(tau[1]);
-            if self.transverse_shear.is_none_or(|p| shear > p.value) {
-                self.transverse_shear = Some(at(shear, None));
+                self.transverse_shear = Some(at(shear_sq.sqrt(), None));
             }
         }
         if self.first_failure.is_none() {
@@ -555,5 +646,49 @@ mod tests {
         let k = plate.shear_correction;
         let resultant = k * shear.value * h;
         crate::assert_rel!(resultant / (q * a), 0.338, 0.01);
+    }
+
+    /// Stress convergence in the number of modes (static Navier solution of the square steel
+    /// plate under uniform pressure, against M = 60 odd modes per direction): the centre
+    /// deflection is within 1 % from M = 2 (4 modes), the centre bending stress from M = 3 (9
+    /// modes), the corner's twisting stress, whose series converges most slowly, from M = 4
+    /// (16 modes); one mode fewer misses each (measured: 2.4 %, 2.0 % and 1.5 %).
+    #[test]
+    fn stresses_converge_more_slowly_than_the_deflection() {
+        let (a, h, q) = (1.0, 0.01, 1e4);
+        let plate = steel(a, a, h);
+        let verdict = Verdict::VonMises {
+            yield_stress_pa: None,
+        };
+        let at = |m: u32| {
+            let w = static_uniform_pressure_amplitudes_m(&plate, m, q);
+            let field = StressField::new(&plate, m, verdict, None).unwrap();
+            let s = field.stresses(&w);
+            let faces = field.faces().len();
+            let centre = s.in_plane_pa[field.centre_point() * faces + faces - 1][0];
+            let corner = s.in_plane_pa[faces - 1][2];
+            let basis = plate.basis();
+            let deflection: f64 = odd_modes(m)
+                .into_iter()
+                .zip(&w)
+                .map(|(mode, wi)| basis.shape(mode, a / 2.0, a / 2.0) * wi)
+                .sum();
+            [deflection, centre, corner]
+        };
+        let reference = at(60);
+        let error = |m: u32, k: usize| (at(m)[k] / reference[k] - 1.0).abs();
+        for (k, enough) in [(0, 2), (1, 3), (2, 4)] {
+            assert!(
+                error(enough, k) < 0.01,
+                "quantity {k} at M = {enough}: {}",
+                error(enough, k)
+            );
+            assert!(
+                error(enough - 1, k) > 0.01,
+                "quantity {k} at M = {}: {}",
+                enough - 1,
+                error(enough - 1, k)
+            );
+        }
     }
 }

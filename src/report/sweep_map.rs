@@ -21,6 +21,9 @@ const DEFLECTION_LEVELS: [f64; 10] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0,
 const LARGE_DEFLECTION_SHADE: &str = "fill=\"#ef6c00\" fill-opacity=\"0.25\"";
 /// The shade of a point below τ/T0 = 2.1, where cavitation matters (Sec. 5.2.2).
 const CAVITATION_SHADE: &str = "fill=\"#5c6bc0\" fill-opacity=\"0.25\"";
+/// The failure boundary (failure ratio = 1) and the cross on a failing point.
+const FAILURE_STYLE: &str = "stroke=\"#6a1b9a\" stroke-width=\"3\"";
+const FAILED_POINT_STYLE: &str = "stroke=\"#6a1b9a\" stroke-width=\"1.2\"";
 /// Iso-levels of the shock factor \[kg^½/m\].
 const SHOCK_FACTOR_LEVELS: [f64; 9] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0];
 
@@ -120,8 +123,15 @@ fn inside_frame(x: f64, y: f64, body: &str, size: u32, frame: (f64, f64, f64, f6
 }
 
 /// The map of `points` (charge-major, as [`crate::sweep::run`] returns them) over the grid
-/// `charges` × `standoffs`.
-pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], title: &str) -> String {
+/// `charges` × `standoffs`; with a stress verdict (`failure`, what failing means) the failure
+/// boundary, the iso-line of the failure ratio at 1, and the failing points hatched.
+pub fn sweep_svg(
+    points: &[SweepPoint],
+    charges: &[f64],
+    standoffs: &[f64],
+    title: &str,
+    failure: Option<&str>,
+) -> String {
     let x = LogAxis {
         lo: standoffs[0],
         hi: *standoffs.last().unwrap_or(&standoffs[0]),
@@ -267,11 +277,41 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
         );
         s.push_str(&text(lx, ly, "start", 11, &label));
     }
+    // The failure boundary: the failure ratio's iso-line at 1, and a cross on each failing point.
+    if failure.is_some() {
+        let ratio = |i: usize, j: usize| at(i, j).stress.map_or(f64::NAN, |st| st.failure_ratio);
+        for seg in iso_segments(&xs, &ys, &ratio, 1.0) {
+            s.push_str(&polyline(&seg, FAILURE_STYLE));
+        }
+        for (i, &cy) in ys.iter().enumerate() {
+            for (j, &cx) in xs.iter().enumerate() {
+                if at(i, j).stress.is_some_and(|st| st.fails) {
+                    s.push_str(&polyline(
+                        &[(cx - 3.0, cy - 3.0), (cx + 3.0, cy + 3.0)],
+                        FAILED_POINT_STYLE,
+                    ));
+                    s.push_str(&polyline(
+                        &[(cx - 3.0, cy + 3.0), (cx + 3.0, cy - 3.0)],
+                        FAILED_POINT_STYLE,
+                    ));
+                }
+            }
+        }
+    }
     // Legend: a large-deflection map shades its own deflection bound, the moderate rotations.
     let large_deflection = points.iter().any(|p| p.largest_slope_rad.is_some());
     let lx = px1 + 16.0;
     // (line style or area fill, label)
-    let entries: [(&str, &str); 5] = [
+    let failure_entries = failure.map(|what| {
+        [
+            (
+                FAILURE_STYLE,
+                format!("failure: {}", what.replace('≥', "=")),
+            ),
+            (FAILED_POINT_STYLE, "× a point that fails".to_string()),
+        ]
+    });
+    let mut entries: Vec<(&str, String)> = [
         (
             "stroke=\"#c62828\" stroke-width=\"2.5\"",
             "w_max/h = 0.5 (linear limit)",
@@ -290,7 +330,11 @@ pub fn sweep_svg(points: &[SweepPoint], charges: &[f64], standoffs: &[f64], titl
             },
         ),
         (CAVITATION_SHADE, "invalid: τ/T0 &lt; 2.1"),
-    ];
+    ]
+    .into_iter()
+    .map(|(style, label)| (style, label.to_string()))
+    .collect();
+    entries.extend(failure_entries.into_iter().flatten());
     for (k, (style, label)) in entries.iter().enumerate() {
         let ly = py0 + 14.0 + 22.0 * k as f64;
         if style.starts_with("fill=") {

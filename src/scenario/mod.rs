@@ -490,6 +490,21 @@ impl Scenario {
 
     /// What `sweep` runs at every point of `[sweep]`, and the grid: a TNT `[load]`, a plate,
     /// `[solver]` and `[sweep]` are needed, each refusal naming the field.
+    /// How the stresses of the scenario's plate are judged (its material's strengths).
+    pub fn stress_verdict(&self) -> Option<crate::model::stress_field::Verdict> {
+        use crate::model::stress_field::Verdict;
+        self.strength.map(|s| match s {
+            Strength::Isotropic { yield_stress_pa } => Verdict::VonMises { yield_stress_pa },
+            Strength::Laminate {
+                strengths,
+                criterion,
+            } => Verdict::Lamina {
+                strengths,
+                criterion,
+            },
+        })
+    }
+
     pub fn sweep_inputs(
         &self,
     ) -> Result<(crate::sweep::SweepInputs<'_>, crate::sweep::SweepGrid), InputError> {
@@ -545,6 +560,7 @@ impl Scenario {
                 constants: crate::model::similitude::SimilitudeConstants::REID_1996,
                 baffle: self.baffle,
                 large_deflection: self.large_deflection,
+                stresses: self.stress_verdict().filter(|v| v.judges()),
             },
             grid,
         ))

@@ -564,4 +564,37 @@ fn the_readme_counts_of_the_threat_map_are_the_maps() {
         ld_rows.len()
     );
     assert!(readme.contains(&sentence), "README should say: {sentence}");
+    // The failure map (`docs/sweep_failure/`): the linear map's columns, then the verdict.
+    let failure = std::fs::read_to_string(root().join("docs/sweep_failure/sweep.csv")).unwrap();
+    let f_header: Vec<&str> = failure.lines().next().unwrap().split(',').collect();
+    let (f_valid, f_ratio, f_fails) = (
+        f_header.iter().position(|h| *h == "valid").unwrap(),
+        f_header.iter().position(|h| *h == "w_max_over_h").unwrap(),
+        f_header.iter().position(|h| *h == "fails").unwrap(),
+    );
+    let f_rows: Vec<Vec<&str>> = failure
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    for (l, f) in rows.iter().zip(&f_rows) {
+        assert_eq!(
+            l[..],
+            f[..l.len()],
+            "the failure map's first columns are docs/sweep's"
+        );
+    }
+    let failing: Vec<&Vec<&str>> = f_rows.iter().filter(|r| r[f_fails] == "true").collect();
+    let failing_valid = failing.iter().filter(|r| r[f_valid] == "true").count();
+    let smallest: f64 = failing
+        .iter()
+        .map(|r| r[f_ratio].parse::<f64>().unwrap())
+        .fold(f64::INFINITY, f64::min);
+    let sentence = format!(
+        "With these strengths {} of the {} points fail somewhere on the plate, {failing_valid} of them inside the linear model's validity; the smallest w_max/h of a failing point is {}",
+        failing.len(),
+        f_rows.len(),
+        undex_daa::numfmt::sig(smallest, 3)
+    );
+    assert!(readme.contains(&sentence), "README should say: {sentence}");
 }

@@ -123,7 +123,7 @@ fn validity_follows_the_papers_two_limits_with_its_t0() {
     // The coarse grid holds points of every kind but "both" is not needed: at least one valid
     // and one invalid point, so the map is not uniform.
     assert!(points.iter().any(|p| p.valid()) && points.iter().any(|p| !p.valid()));
-    let csv = sweep::to_csv(&points);
+    let csv = sweep::to_csv(&points, None);
     assert!(csv.starts_with("charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,tau_over_t0,valid,invalid_reason\n"));
     assert_eq!(csv.lines().count(), points.len() + 1);
     for (line, p) in csv.lines().skip(1).zip(&points) {
@@ -179,7 +179,7 @@ standoff = {{ from = 40.0, to = 150.0, points = 2, spacing = "log" }}
     let grid = nonlinear.sweep.unwrap();
     let points = sweep::run(&inputs(&nonlinear), &grid, 2, &|_| {}).unwrap();
     let linear_points = sweep::run(&inputs(&linear), &grid, 2, &|_| {}).unwrap();
-    let csv = sweep::to_csv(&points);
+    let csv = sweep::to_csv(&points, None);
     assert!(csv.starts_with(sweep::CSV_HEADER_LARGE_DEFLECTION), "{csv}");
     let mut brought_back = 0;
     for (p, l) in points.iter().zip(&linear_points) {
@@ -223,4 +223,107 @@ standoff = {{ from = 40.0, to = 150.0, points = 2, spacing = "log" }}
         crate::assert_rel!(p.w_max_m, summary.peak_abs_deflection_m, 1e-12);
     }
     assert!(brought_back >= 1, "{points:?}\n{linear_points:?}");
+}
+
+/// The failure example (`cfrp_sweep_failure.toml`) on 3 × 3 points, 6 × 6 modes and 1 ms: every
+/// point carries the Tsai–Wu verdict over the whole plate; `fails` is the index reaching 1; the
+/// index falls with standoff; the map draws the failure boundary. The sweep samples the stresses
+/// 64 times per in-air fundamental period: against the same run sampled at every step the peak
+/// index is at most 0.5 % lower (on the full example, 144 modes and 5 ms, measured 0.01–0.25 %
+/// lower at three points), never higher.
+#[test]
+fn a_failure_sweep_judges_every_point_over_the_whole_plate() {
+    use undex_daa::model::stress_field::{StressField, StressPeaks};
+    let text = include_str!("../../examples/scenarios/cfrp_sweep_failure.toml")
+        .replace("modes = 12", "modes = 6")
+        .replace("duration = 5e-3", "duration = 1e-3")
+        .replace(
+            "points = 20, spacing = \"log\" }   # kg",
+            "points = 3, spacing = \"log\" }   # kg",
+        )
+        .replace(
+            "points = 20, spacing = \"log\" }      # m",
+            "points = 3, spacing = \"log\" }      # m",
+        );
+    let s = Scenario::parse(std::path::Path::new("cfrp_sweep_failure.toml"), &text).unwrap();
+    let grid = s.sweep.unwrap();
+    let inputs = inputs(&s);
+    let verdict = inputs
+        .stresses
+        .expect("the example gives the lamina strengths");
+    let points = sweep::run(&inputs, &grid, 2, &|_| {}).unwrap();
+    let csv = sweep::to_csv(&points, inputs.stresses);
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .ends_with(",valid,invalid_reason,max_failure_index,fails")
+    );
+    let stress = |k: usize| points[k].stress.expect("every point is judged");
+    for p in &points {
+        let st = p.stress.expect("every point is judged");
+        assert_eq!(st.fails, st.max_judged >= 1.0, "{p:?}");
+        assert_eq!(st.failure_ratio, st.max_judged);
+    }
+    assert!(points.iter().any(|p| p.stress.unwrap().fails));
+    assert!(points.iter().any(|p| !p.stress.unwrap().fails));
+    for c in 0..3 {
+        for r in 1..3 {
+            assert!(
+                stress(3 * c + r).max_judged < stress(3 * c + r - 1).max_judged,
+                "the index falls with standoff: {:?}",
+                &points[3 * c..3 * c + 3]
+            );
+        }
+    }
+    // Every step against the sweep's sampling, at the nearest and the farthest point.
+    let field = StressField::new(inputs.plate, inputs.modes_per_direction, verdict, None).unwrap();
+    for k in [0, points.len() - 1] {
+        let p = &points[k];
+        let wave = inputs.constants.wave(p.charge_mass_kg, p.standoff_m);
+        let system = undex_daa::model::daa1::ModalSystem::plate(
+            inputs.fluid,
+            wave,
+            inputs.plate,
+            inputs.modes_per_direction,
+            inputs.added_mass,
+        );
+        let solver = undex_daa::simulate::Solver {
+            output_every: 1,
+            ..inputs.solver
+        };
+        let mut peaks = StressPeaks::default();
+        let control = RunControl {
+            states: true,
+            ..RunControl::default()
+        };
+        run(&system, &solver, &[], control, |sample, _, w| {
+            peaks.observe(&field, sample.t_s, &field.stresses(w));
+            Ok(())
+        })
+        .unwrap();
+        let every_step = peaks.judged.unwrap().value;
+        let sampled = stress(k).max_judged;
+        assert!(
+            sampled <= every_step * (1.0 + 1e-12) && sampled >= every_step * (1.0 - 5e-3),
+            "point {k}: sampled {sampled} against every step {every_step}"
+        );
+    }
+    let charges = grid.charge_mass_kg.values();
+    let standoffs = grid.standoff_m.values();
+    let with = undex_daa::report::sweep_map::sweep_svg(
+        &points,
+        &charges,
+        &standoffs,
+        "map",
+        Some("Tsai–Wu index ≥ 1"),
+    );
+    assert!(with.contains("failure: Tsai–Wu index = 1"));
+    assert!(
+        with.contains("stroke=\"#6a1b9a\" stroke-width=\"3\""),
+        "the boundary is drawn"
+    );
+    let without =
+        undex_daa::report::sweep_map::sweep_svg(&points, &charges, &standoffs, "map", None);
+    assert!(!without.contains("failure: "));
 }
