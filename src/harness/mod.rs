@@ -78,6 +78,7 @@ pub fn registry() -> Vec<Case> {
         case!(literature),
         case!(daa1_accuracy),
         case!(large_deflection),
+        case!(stresses),
         case!(timing),
     ]
 }
@@ -148,12 +149,13 @@ pub fn run_named(
 /// The cases that take longest (CPU time of `validate --case`, release build, measured
 /// 2026-12-17: daa1_accuracy 1.2 s on two threads, table3 0.7 s, cfrp_exponential 0.6 s; every
 /// other case 0.15 s or less, after the timing case's 0.5 s became 0.15 s; large_deflection
-/// 0.3 s, added later), started first by [`run_named`].
-const HEAVIEST_FIRST: [&str; 4] = [
+/// 0.3 s and stresses 0.2 s, added later), started first by [`run_named`].
+const HEAVIEST_FIRST: [&str; 5] = [
     "daa1_accuracy",
     "table3",
     "cfrp_exponential",
     "large_deflection",
+    "stresses",
 ];
 
 #[cfg(test)]

@@ -285,41 +285,48 @@ fn every_figure_renders_to_png_with_ink_and_data() {
     assert!(shown.ink > 0.01, "timing figure: {:.3} inked", shown.ink);
     shown.assert_legible("timing figure");
     shown.assert_ticks("timing figure", 4);
-    assert_eq!(rendered, 15, "every figure of the report");
+    assert_eq!(rendered, 16, "every figure of the report");
 }
 
-/// The README's `sweep` map (docs/sweep/, written by `undex-daa sweep
-/// examples/scenarios/cfrp_sweep.toml --out docs/sweep`) renders, with ink.
+/// The README's `sweep` maps (docs/sweep/ and docs/sweep_failure/, written by `undex-daa sweep
+/// examples/scenarios/cfrp_sweep[_failure].toml --out docs/…`) render, with ink, every text on
+/// the canvas (the failure map's longer legend included).
 #[test]
 fn the_sweep_map_renders_to_png() {
-    let svg =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/sweep/sweep.svg"))
-            .unwrap();
-    let shown = render(&svg, &png_folder().join("sweep.png"));
-    assert!(
-        shown.ink > 0.01 && shown.ink < 0.8,
-        "sweep map: {:.3} inked",
-        shown.ink
-    );
-    shown.assert_legible("sweep map");
-    // The contour labels drawn in the plot stay inside its frame.
-    let (left, right, top, bottom) = undex_daa::report::sweep_map::plot_frame();
-    let (left, right, top, bottom) = (left as f32, right as f32, top as f32, bottom as f32);
-    let crossing: Vec<&String> = shown
-        .texts
-        .iter()
-        .filter(|(_, b)| {
-            let (cx, cy) = ((b.left() + b.right()) / 2.0, (b.top() + b.bottom()) / 2.0);
-            let centre_inside = cx > left && cx < right && cy > top && cy < bottom;
-            centre_inside
-                && (b.left() < left || b.right() > right || b.top() < top || b.bottom() > bottom)
-        })
-        .map(|(t, _)| t)
-        .collect();
-    assert!(
-        crossing.is_empty(),
-        "sweep map: labels across the plot frame: {crossing:?}"
-    );
+    for map in ["sweep", "sweep_failure"] {
+        let svg = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("docs/{map}/sweep.svg")),
+        )
+        .unwrap();
+        let shown = render(&svg, &png_folder().join(format!("{map}.png")));
+        assert!(
+            shown.ink > 0.01 && shown.ink < 0.8,
+            "{map} map: {:.3} inked",
+            shown.ink
+        );
+        shown.assert_legible(map);
+        // The contour labels drawn in the plot stay inside its frame.
+        let (left, right, top, bottom) = undex_daa::report::sweep_map::plot_frame();
+        let (left, right, top, bottom) = (left as f32, right as f32, top as f32, bottom as f32);
+        let crossing: Vec<&String> = shown
+            .texts
+            .iter()
+            .filter(|(_, b)| {
+                let (cx, cy) = ((b.left() + b.right()) / 2.0, (b.top() + b.bottom()) / 2.0);
+                let centre_inside = cx > left && cx < right && cy > top && cy < bottom;
+                centre_inside
+                    && (b.left() < left
+                        || b.right() > right
+                        || b.top() < top
+                        || b.bottom() > bottom)
+            })
+            .map(|(t, _)| t)
+            .collect();
+        assert!(
+            crossing.is_empty(),
+            "{map} map: labels across the plot frame: {crossing:?}"
+        );
+    }
 }
 
 /// The canvas check sees a text that runs past the edge (a long label near the right border),

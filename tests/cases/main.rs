@@ -58,6 +58,11 @@ fn large_deflection() {
 }
 
 #[test]
+fn stresses() {
+    time_domain_case("stresses");
+}
+
+#[test]
 fn timing() {
     assert_case_and_snapshot(run_case("timing"));
 }

@@ -11,6 +11,7 @@ pub mod psi_sweep;
 pub mod rigid_plate;
 pub mod steel_step;
 pub mod step_sweep;
+pub mod stresses;
 pub mod table3;
 pub mod table4;
 pub mod timing;
