@@ -61,16 +61,7 @@ pub fn stress_weights_in_ply(
         tau_xy: Vec::new(),
     };
     for mode in odd_modes(per_direction) {
-        let (alpha, beta) = basis.wavenumbers(mode);
-        let k = navier_matrix(
-            &section,
-            plate.length_x_m,
-            plate.length_y_m,
-            mode.m,
-            mode.n,
-            plate.reading.twist_coupling,
-        );
-        let (rx, ry) = rotations_per_deflection(&k);
+        let (alpha, beta, rx, ry) = condensed_rotations(plate, &section, mode);
         let at = basis.shape_at(mode, x_m, y_m);
         let (ss, cc) = (at.sin_sin, at.cos_cos);
         let strain = [
@@ -84,6 +75,26 @@ pub fn stress_weights_in_ply(
         w.tau_xy.push(sigma(2));
     }
     w
+}
+
+/// The wavenumbers (α, β) of `mode` and its condensed rotations per unit deflection (rx, ry)
+/// \[1/m\]: (Ψx, Ψy) = (rx, ry)·W_mn, Eq. (A1) with the plate's `section`.
+pub fn condensed_rotations(
+    plate: &Plate,
+    section: &crate::model::laminate::SectionStiffness,
+    mode: crate::model::plate::Mode,
+) -> (f64, f64, f64, f64) {
+    let (alpha, beta) = plate.basis().wavenumbers(mode);
+    let k = navier_matrix(
+        section,
+        plate.length_x_m,
+        plate.length_y_m,
+        mode.m,
+        mode.n,
+        plate.reading.twist_coupling,
+    );
+    let (rx, ry) = rotations_per_deflection(&k);
+    (alpha, beta, rx, ry)
 }
 
 /// The weights of [`stress_weights_in_ply`] turned into the ply's axes: (σ1, σ2, τ12) per W,

@@ -23,7 +23,6 @@ use crate::model::failure::{
     FailureCriterion, FailureError, FailureIndex, FailureMode, LaminaStrengths, PlyStress,
     PreparedCriterion,
 };
-use crate::model::navier::{navier_matrix, rotations_per_deflection};
 use crate::model::plate::{Plate, odd_modes};
 use crate::model::von_karman::{ForceTables, MembraneCompliance, VonKarman};
 use std::sync::Arc;
@@ -130,24 +129,11 @@ impl StressField {
         };
         let (xs_m, ys_m) = (grid(plate.length_x_m), grid(plate.length_y_m));
         let modes = odd_modes(per_direction);
-        let basis = plate.basis();
         let section = plate.section();
         // Per mode: (α, β, rx, ry).
         let per_mode: Vec<(f64, f64, f64, f64)> = modes
             .iter()
-            .map(|&mode| {
-                let (alpha, beta) = basis.wavenumbers(mode);
-                let k = navier_matrix(
-                    &section,
-                    plate.length_x_m,
-                    plate.length_y_m,
-                    mode.m,
-                    mode.n,
-                    plate.reading.twist_coupling,
-                );
-                let (rx, ry) = rotations_per_deflection(&k);
-                (alpha, beta, rx, ry)
-            })
+            .map(|&mode| crate::model::stress::condensed_rotations(plate, &section, mode))
             .collect();
         let n = modes.len();
         let mut weights = Vec::with_capacity(xs_m.len() * ys_m.len() * 5 * n);
@@ -407,6 +393,37 @@ impl StressField {
     }
 }
 
+/// The static Navier solution of `plate` under a uniform pressure `pressure_pa` at M =
+/// `per_direction` odd modes: the centre deflection \[m\], the centre σx on the face z = +h/2
+/// and the corner's τxy there \[Pa\] (for an isotropic plate: plate axes), the quantities whose
+/// convergence in the modes the tests and the `stresses` case measure.
+pub fn static_centre_and_corner(plate: &Plate, per_direction: u32, pressure_pa: f64) -> [f64; 3] {
+    let verdict = Verdict::VonMises {
+        yield_stress_pa: None,
+    };
+    let field = StressField::new(plate, per_direction, verdict, None)
+        .expect("the static solution condenses the rotations");
+    let w = crate::model::stress::static_uniform_pressure_amplitudes_m(
+        plate,
+        per_direction,
+        pressure_pa,
+    );
+    let basis = plate.basis();
+    let (a, b) = (plate.length_x_m / 2.0, plate.length_y_m / 2.0);
+    let deflection: f64 = odd_modes(per_direction)
+        .into_iter()
+        .zip(&w)
+        .map(|(mode, wi)| basis.shape(mode, a, b) * wi)
+        .sum();
+    let s = field.stresses(&w);
+    let faces = field.faces().len();
+    [
+        deflection,
+        s.in_plane_pa[field.centre_point() * faces + faces - 1][0],
+        s.in_plane_pa[faces - 1][2],
+    ]
+}
+
 /// The work of one whole-plate evaluation ([`StressField::stresses`] and
 /// [`StressPeaks::observe`]) in mode-steps (the unit of [`crate::simulate::MAX_MODE_STEPS`],
 /// about a nanosecond): five sums over the modes per grid point, and about 30 operations per
@@ -657,24 +674,7 @@ mod tests {
     fn stresses_converge_more_slowly_than_the_deflection() {
         let (a, h, q) = (1.0, 0.01, 1e4);
         let plate = steel(a, a, h);
-        let verdict = Verdict::VonMises {
-            yield_stress_pa: None,
-        };
-        let at = |m: u32| {
-            let w = static_uniform_pressure_amplitudes_m(&plate, m, q);
-            let field = StressField::new(&plate, m, verdict, None).unwrap();
-            let s = field.stresses(&w);
-            let faces = field.faces().len();
-            let centre = s.in_plane_pa[field.centre_point() * faces + faces - 1][0];
-            let corner = s.in_plane_pa[faces - 1][2];
-            let basis = plate.basis();
-            let deflection: f64 = odd_modes(m)
-                .into_iter()
-                .zip(&w)
-                .map(|(mode, wi)| basis.shape(mode, a / 2.0, a / 2.0) * wi)
-                .sum();
-            [deflection, centre, corner]
-        };
+        let at = |m: u32| static_centre_and_corner(&plate, m, q);
         let reference = at(60);
         let error = |m: u32, k: usize| (at(m)[k] / reference[k] - 1.0).abs();
         for (k, enough) in [(0, 2), (1, 3), (2, 4)] {

@@ -309,23 +309,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     );
 
     // The convergence table of the static solution.
-    let at = |m: u32| {
-        let field = StressField::new(&plate, m, verdict, None).expect("as above");
-        let w = static_uniform_pressure_amplitudes_m(&plate, m, q);
-        let basis = plate.basis();
-        let deflection: f64 = odd_modes(m)
-            .into_iter()
-            .zip(&w)
-            .map(|(mode, wi)| basis.shape(mode, SIDE_M / 2.0, SIDE_M / 2.0) * wi)
-            .sum();
-        let s = field.stresses(&w);
-        let faces = field.faces().len();
-        [
-            deflection,
-            s.in_plane_pa[field.centre_point() * faces + faces - 1][0],
-            s.in_plane_pa[faces - 1][2],
-        ]
-    };
+    let at = |m: u32| crate::model::stress_field::static_centre_and_corner(&plate, m, q);
     let converged = at(CONVERGED_MODES);
     let mut convergence = Table::new(&[
         "M (modes per direction)",
