@@ -82,8 +82,9 @@ fn literature() {
     let out = run_case("literature");
     assert_case_and_snapshot(out);
     // 4 FV52 modes + their accuracy, 8 thin-plate modes × (classical, FSDT), 4 Mindlin plates,
-    // 6 Whitney & Pagano, 4 Reddy & Chao, 5 × 4 Leissa, 9 aspect ratios × (β, α) of Roark.
-    assert_eq!(out.checks.len(), 4 + 1 + 8 * 2 + 4 + 6 + 4 + 20 + 9 * 2);
+    // 6 Whitney & Pagano, 4 Reddy & Chao, 5 × 4 Leissa, 9 aspect ratios × (β, α) of Roark,
+    // 4 Zenkour.
+    assert_eq!(out.checks.len(), 4 + 1 + 8 * 2 + 4 + 6 + 4 + 20 + 9 * 2 + 4);
     // Whitney & Pagano print exact FSDT with rotatory inertia, the theory of
     // `rotary_inertia = true`: every value must be met to its digits, none declared away; so
     // must Hashemi & Arsanjani's exact Mindlin-plate values.

@@ -43,6 +43,7 @@ mod nafems;
 mod reddy_chao;
 mod roark;
 mod whitney_pagano;
+mod zenkour;
 
 use leissa::leissa;
 use mindlin::mindlin_isotropic;
@@ -50,6 +51,7 @@ use nafems::{fv52, thin_plate};
 use reddy_chao::reddy_chao;
 use roark::roark;
 use whitney_pagano::whitney_pagano;
+use zenkour::zenkour;
 
 pub const NAME: &str = "literature";
 pub const TITLE: &str = "Published plate benchmarks (beyond the paper)";
@@ -236,11 +238,12 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         reddy_chao(store, &mut checks, &exact_fsdt)?,
         leissa(&mut checks),
         roark(store, &mut checks)?,
+        zenkour(store, &mut checks)?,
     ];
     Ok(CaseOutput {
         name: NAME.into(),
         title: TITLE.into(),
-        reproduces: "The model's in-air frequencies against published plate benchmarks: NAFEMS FV52 (thick plate, 3-D), NAFEMS' thin simply-supported plate, Mindlin plates (Liew et al. 1993; Hashemi & Arsanjani 2005), Whitney & Pagano's exact FSDT of a cross-ply laminate, Reddy & Chao's laminate, and Leissa's classical closed form; rotatory inertia (`rotary_inertia = true`) on the thick plates; and the static centre stress and deflection under uniform pressure against Roark's table (after Timoshenko)."
+        reproduces: "The model's in-air frequencies against published plate benchmarks: NAFEMS FV52 (thick plate, 3-D), NAFEMS' thin simply-supported plate, Mindlin plates (Liew et al. 1993; Hashemi & Arsanjani 2005), Whitney & Pagano's exact FSDT of a cross-ply laminate, Reddy & Chao's laminate, and Leissa's classical closed form; rotatory inertia (`rotary_inertia = true`) on the thick plates; and the static centre stress and deflection under uniform pressure against Roark's table (after Timoshenko) and, for a cross-ply laminate, Zenkour's 3-D elasticity."
             .into(),
         checks: checks.records,
         sections,

@@ -1,0 +1,119 @@
+//! Zenkour (2007): 3-D elasticity of the uniformly loaded, simply-supported cross-ply
+//! [0/90/0] rectangular plate (b = 3a), against the model's static Navier FSDT deflection.
+
+use super::*;
+use crate::harness::compare::Expected;
+
+/// Odd modes per direction of the static Navier sum: the centre deflection converges fast
+/// (the `stresses` case's table: 1 % at M = 2, < 1e-5 at M = 30).
+const MODES_PER_DIRECTION: u32 = 60;
+
+/// Zenkour's w̄ = 100·E2·h³·w_c/(q·a⁴) at a/h = 4, 10, 50 and 100, against exact Navier FSDT
+/// (k = 5/6, the paper's) of the same stack. The theories differ: 3-D elasticity carries the
+/// transverse shear and normal strains through the thickness that FSDT's one shear strain per
+/// section does not, so FSDT is lower by an amount of order (h/a)²·E1/G13, declared for every
+/// row.
+pub(super) fn zenkour(
+    store: &ReferenceStore,
+    checks: &mut CheckList,
+) -> Result<Section, HarnessError> {
+    let plate_file = "literature/zenkour_cross_ply_uniform_plate.csv";
+    let file = "literature/zenkour_cross_ply_uniform_deflections.csv";
+    let p = store.table(plate_file)?;
+    if p.text(0, "plies")? != "0/90/0" {
+        return Err(InputError::Malformed {
+            file: store.root.join(plate_file),
+            message: "the case models the stack as three equal plies, plies = 0/90/0".into(),
+        }
+        .into());
+    }
+    let ratio = |column: &str| p.number_where(0, column, positive, "a ratio > 0");
+    let (b_over_a, e1_over_e2) = (ratio("b_over_a")?, ratio("e1_over_e2")?);
+    let e2_pa = CROSS_PLY_E2_PA;
+    let lamina = Lamina {
+        e1_pa: e1_over_e2 * e2_pa,
+        e2_pa,
+        nu12: p.number_where(
+            0,
+            "nu12",
+            |nu| nu.abs() < e1_over_e2.sqrt(),
+            "|nu12| < sqrt(e1_over_e2) for a physical lamina",
+        )?,
+        g12_pa: ratio("g12_over_e2")? * e2_pa,
+        g13_pa: ratio("g13_over_e2")? * e2_pa,
+        g23_pa: ratio("g23_over_e2")? * e2_pa,
+    };
+    let rows = store.table(file)?;
+    let mut table = Table::new(&["a/h", "w̄ printed (3-D)", "w̄ FSDT, ours", "difference"]);
+    let (a, q) = (1.0, 1.0);
+    for i in 0..rows.rows.len() {
+        let a_over_h =
+            rows.number_where(i, "a_over_h", positive, "a side-to-thickness ratio > 0")?;
+        let printed = rows.printed(i, "w_bar")?;
+        let h = a / a_over_h;
+        let plate = Plate::new(
+            a,
+            b_over_a * a,
+            CROSS_PLY_DENSITY_KG_PER_M3,
+            Laminate {
+                lamina,
+                ply_thickness_m: h / 3.0,
+                angles_deg: vec![0.0, 90.0, 0.0],
+            },
+            PAPER_SHEAR_CORRECTION,
+        );
+        let ours = 100.0
+            * e2_pa
+            * h.powi(3)
+            * crate::model::stress_field::static_centre_and_corner(&plate, MODES_PER_DIRECTION, q)
+                [0]
+            / (q * a.powi(4));
+        let gap = ours / printed.value - 1.0;
+        table.row(vec![
+            sig(a_over_h, 3),
+            printed.as_printed(),
+            sig(ours, 6),
+            percent(gap),
+        ]);
+        checks.add(
+            Kind::BeyondThePaper,
+            format!("zenkour_uniform_load/a_h_{a_over_h}"),
+            Check {
+                name: format!(
+                    "Zenkour 3-D elasticity, [0/90/0] plate b = 3a under uniform load, a/h = {}: centre deflection w̄ = 100 E2 h³ w/(q a⁴)",
+                    sig(a_over_h, 3)
+                ),
+                source: format!(
+                    "A. M. Zenkour, J. Sandwich Struct. Mater. 9 (2007) 213–238, Table 2 (3-D elasticity), as transcribed in FinEALE (P. Krysl), fineale/examples/deformation_linear/statics/3-d/Z_laminate_u_ss.m, commit 4b06bdf (reference/{file}, row {}); ours: static Navier FSDT, k = 5/6, M = {MODES_PER_DIRECTION}",
+                    i + 1
+                ),
+                computed: ours,
+                reference: printed.value,
+                unit: "1".into(),
+                tolerance: Tolerance::absolute(
+                    printed.half_unit,
+                    "half a unit of the printed last digit",
+                ),
+                expected: Expected::KnownDiscrepancy {
+                    cause: "a theory difference, not a numerical one: 3-D elasticity against FSDT's single shear strain per section (k = 5/6), which underestimates the shear deflection of a strongly orthotropic cross-ply (E1/G13 = 50); the gap is 17 % at a/h = 4 and falls as (h/a)² once the plate is thin, 0.95 % at a/h = 50 and 0.24 % at 100".into(),
+                },
+                ..Check::default()
+            },
+        );
+    }
+    Ok(Section::new(
+        "Zenkour (2007): a cross-ply plate under uniform pressure, 3-D elasticity",
+        vec![
+            Block::Text(format!(
+                "[0/90/0] with equal plies, b = {} a, E1/E2 = {}, G12/E2 = {}, G13/E2 = {}, G23/E2 = {}, ν12 = {}, simply supported, uniform pressure: Zenkour's 3-D elasticity (second-hand, reference/literature/README.md) against the model's static Navier FSDT (k = 5/6) at the plate centre. The printed values are not met at their digits at any a/h, each declared: the difference is the theories', falling as (h/a)² once the plate is thin (a/h = 50 to 100).\n\n",
+                sig(b_over_a, 3),
+                sig(e1_over_e2, 3),
+                sig(lamina.g12_pa / e2_pa, 3),
+                sig(lamina.g13_pa / e2_pa, 3),
+                sig(lamina.g23_pa / e2_pa, 3),
+                sig(lamina.nu12, 3)
+            )),
+            Block::Table(table),
+        ],
+    ))
+}
