@@ -163,23 +163,7 @@ fn cross_ply_plate(
         }
         .into());
     }
-    let e2_pa = CROSS_PLY_E2_PA;
-    let ratio = |column: &str| t.number_where(0, column, positive, "a modulus ratio > 0");
-    let e1_over_e2 = ratio("e1_over_e2")?;
-    let lamina = Lamina {
-        e1_pa: e1_over_e2 * e2_pa,
-        e2_pa,
-        // Positive-definite lamina compliance, as the scenario requires.
-        nu12: t.number_where(
-            0,
-            "nu12",
-            |nu| nu.abs() < e1_over_e2.sqrt(),
-            "|nu12| < sqrt(e1_over_e2) for a physical lamina",
-        )?,
-        g12_pa: ratio("g12_over_e2")? * e2_pa,
-        g13_pa: ratio("g13_over_e2")? * e2_pa,
-        g23_pa: ratio("g23_over_e2")? * e2_pa,
-    };
+    let lamina = cross_ply_lamina(&t)?;
     let h = side_m / a_over_h;
     let laminate = Laminate {
         lamina,
@@ -194,6 +178,28 @@ fn cross_ply_plate(
         shear_correction,
     )
     .with_rotary_inertia(rotary_inertia))
+}
+
+/// The lamina of a cross-ply plate table (row 0: e1_over_e2, nu12, g12_over_e2, g13_over_e2,
+/// g23_over_e2), with E2 = [`CROSS_PLY_E2_PA`].
+fn cross_ply_lamina(t: &ReferenceTable) -> Result<Lamina, HarnessError> {
+    let e2_pa = CROSS_PLY_E2_PA;
+    let ratio = |column: &str| t.number_where(0, column, positive, "a modulus ratio > 0");
+    let e1_over_e2 = ratio("e1_over_e2")?;
+    Ok(Lamina {
+        e1_pa: e1_over_e2 * e2_pa,
+        e2_pa,
+        // Positive-definite lamina compliance, as the scenario requires.
+        nu12: t.number_where(
+            0,
+            "nu12",
+            |nu| nu.abs() < e1_over_e2.sqrt(),
+            "|nu12| < sqrt(e1_over_e2) for a physical lamina",
+        )?,
+        g12_pa: ratio("g12_over_e2")? * e2_pa,
+        g13_pa: ratio("g13_over_e2")? * e2_pa,
+        g23_pa: ratio("g23_over_e2")? * e2_pa,
+    })
 }
 
 /// ω̄ = ωa²/h·√(ρ/E2) of the fundamental mode of a cross-ply plate built by `cross_ply_plate`.

@@ -27,22 +27,9 @@ pub(super) fn zenkour(
         }
         .into());
     }
-    let ratio = |column: &str| p.number_where(0, column, positive, "a ratio > 0");
-    let (b_over_a, e1_over_e2) = (ratio("b_over_a")?, ratio("e1_over_e2")?);
-    let e2_pa = CROSS_PLY_E2_PA;
-    let lamina = Lamina {
-        e1_pa: e1_over_e2 * e2_pa,
-        e2_pa,
-        nu12: p.number_where(
-            0,
-            "nu12",
-            |nu| nu.abs() < e1_over_e2.sqrt(),
-            "|nu12| < sqrt(e1_over_e2) for a physical lamina",
-        )?,
-        g12_pa: ratio("g12_over_e2")? * e2_pa,
-        g13_pa: ratio("g13_over_e2")? * e2_pa,
-        g23_pa: ratio("g23_over_e2")? * e2_pa,
-    };
+    let b_over_a = p.number_where(0, "b_over_a", positive, "a ratio > 0")?;
+    let lamina = cross_ply_lamina(&p)?;
+    let (e2_pa, e1_over_e2) = (lamina.e2_pa, lamina.e1_pa / lamina.e2_pa);
     let rows = store.table(file)?;
     let mut table = Table::new(&["a/h", "w̄ printed (3-D)", "w̄ FSDT, ours", "difference"]);
     let (a, q) = (1.0, 1.0);
