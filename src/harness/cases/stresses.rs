@@ -289,7 +289,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             unit: "1".into(),
             tolerance: stress_tolerance(),
             expected: crate::harness::compare::Expected::KnownDiscrepancy {
-                cause: "the factor 2 of one degree of freedom holds at the instant π/ω11, not for the largest value of the cycle: the higher modes' share of the static centre stress is negative (one mode alone overshoots it by 11.5 %), and near the crest of (1,1) the faster modes swing through zero, so the sum passes twice the static stress by about 6 % (measured 1.064 at M = 6, 1.066 at M = 12)".into(),
+                cause: "the factor 2 of one degree of freedom holds at the instant π/ω11, not for the largest value of the cycle: the higher modes' share of the static centre stress is negative (one mode alone overshoots it by 11.5 %), and near the crest of (1,1) the faster modes swing through zero, so the sum passes twice the static stress by about 6 % (measured 1.064 at M = 6 and 1.065 at M = 12, over the first cycle)".into(),
             },
             ..Check::default()
         },
