@@ -193,7 +193,7 @@ pub enum SweepError {
         #[source]
         source: SimulationError,
     },
-    #[error("the stress verdict of the sweep: {0}")]
+    #[error("the stress verdict of the sweep")]
     Stresses(#[from] crate::model::stress_field::StressFieldError),
     #[error(
         "this sweep needs {total:.3e} mode-steps ({points} points × {per_point:.3e} each), more than the limit of {MAX_MODE_STEPS:e} (about two minutes): lower sweep.charge_mass.points or sweep.standoff.points, or lighten each point (raise solver.time_step or solver.output_every with scheme = \"exact\", shorten solver.duration, lower structure.modes)"

@@ -56,9 +56,11 @@ impl StressOutput {
         system: &crate::model::daa1::ModalSystem,
     ) -> anyhow::Result<StressOutput> {
         let (plate, modes_per_direction, verdict) = Self::plate_and_verdict(s, structure)?;
-        let refuse = |why: &str| anyhow::anyhow!("{}: --stresses {why}", s.file.display());
+        // The error with its sources (a membrane's or a criterion's reason).
         let field = StressField::new(plate, modes_per_direction, verdict, system.membrane.clone())
-            .map_err(|e| refuse(&e.to_string()))?;
+            .map_err(|e| {
+                anyhow::Error::new(e).context(format!("{}: --stresses", s.file.display()))
+            })?;
         Ok(StressOutput {
             field,
             peaks: StressPeaks::default(),

@@ -105,9 +105,9 @@ pub enum StressFieldError {
         "needs the rotations condensed out (structure.rotary_inertia = false): with rotary inertia they are states of their own, which the stress output does not read yet"
     )]
     RotaryInertia,
-    #[error("the membrane of large deflection: {0}")]
+    #[error("the membrane of large deflection")]
     Membrane(#[from] crate::model::von_karman::MembraneError),
-    #[error("the failure criterion: {0}")]
+    #[error("the failure criterion")]
     Criterion(#[from] FailureError),
 }
 

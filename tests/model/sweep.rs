@@ -327,3 +327,19 @@ fn a_failure_sweep_judges_every_point_over_the_whole_plate() {
         undex_daa::report::sweep_map::sweep_svg(&points, &charges, &standoffs, "map", None);
     assert!(!without.contains("failure: "));
 }
+
+/// A sweep with strengths on a plate with rotary inertia is refused before any point runs,
+/// naming the field once (the error chain does not repeat its source).
+#[test]
+fn a_failure_sweep_with_rotary_inertia_is_refused_naming_the_field_once() {
+    let text = include_str!("../../examples/scenarios/cfrp_sweep_failure.toml")
+        .replace("modes = 12", "modes = 2\nrotary_inertia = true");
+    let s = Scenario::parse(std::path::Path::new("rotary.toml"), &text).unwrap();
+    let err = sweep::run(&inputs(&s), &s.sweep.unwrap(), 2, &|_| {}).unwrap_err();
+    let message = format!("{:#}", anyhow::Error::from(err));
+    assert_eq!(
+        message.matches("structure.rotary_inertia").count(),
+        1,
+        "{message}"
+    );
+}
