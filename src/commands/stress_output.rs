@@ -7,7 +7,6 @@
 //! laminate σ1, σ2, τ12 in the ply's axes of the critical ply face at the centre (the largest
 //! failure index; without strengths the outer ply's air-backed face), its index, the ply and z.
 
-use crate::model::failure::FailureCriterion;
 use crate::model::stress_field::{FieldPeak, GRID_INTERVALS, StressField, StressPeaks, Verdict};
 use crate::numfmt::sig;
 use crate::scenario::Scenario;
@@ -139,15 +138,19 @@ impl StressOutput {
         let Some(peak) = self.peaks.judged else {
             return lines;
         };
+        // The whole plate's peak of `what` beside the centre's (the CSV's columns).
+        let peak_line = |what: &str, unit: &str, centre: &str| {
+            format!(
+                "peak {what} {grid} = {}{unit} {}; at the centre{centre} (the CSV's columns) {}{unit} at t = {} s",
+                sig(peak.value, 4),
+                place(&peak),
+                sig(self.centre_peak.0, 4),
+                sig(self.centre_peak.1, 4)
+            )
+        };
         match self.field.verdict() {
             Verdict::VonMises { yield_stress_pa } => {
-                lines.push(format!(
-                    "peak von Mises stress {grid} = {} Pa {}; at the centre's air-backed face (the CSV's columns) {} Pa at t = {} s",
-                    sig(peak.value, 4),
-                    place(&peak),
-                    sig(self.centre_peak.0, 4),
-                    sig(self.centre_peak.1, 4)
-                ));
+                lines.push(peak_line("von Mises stress", " Pa", "'s air-backed face"));
                 lines.push(match (yield_stress_pa, &self.peaks.first_failure) {
                     (None, _) => "no structure.material.yield_stress given: stresses only, no yield verdict".into(),
                     (Some(y), Some(first)) => format!(
@@ -172,18 +175,8 @@ impl StressOutput {
                 ));
             }
             Verdict::Lamina { criterion, .. } => {
-                let name = match criterion {
-                    FailureCriterion::MaxStress => "maximum stress",
-                    FailureCriterion::TsaiWu => "Tsai–Wu",
-                    FailureCriterion::Hashin => "Hashin",
-                };
-                lines.push(format!(
-                    "peak {name} failure index {grid} = {} {}; at the centre (the CSV's columns) {} at t = {} s",
-                    sig(peak.value, 4),
-                    place(&peak),
-                    sig(self.centre_peak.0, 4),
-                    sig(self.centre_peak.1, 4)
-                ));
+                let name = criterion.name();
+                lines.push(peak_line(&format!("{name} failure index"), "", ""));
                 lines.push(match &self.peaks.first_failure {
                     Some(first) => format!(
                         "warning: first ply failure {} ({name} index ≥ 1): the linear elastic model does not hold beyond it",

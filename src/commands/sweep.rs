@@ -97,17 +97,9 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> anyhow::Resu
 
 /// What failing means for `verdict`, for the console and the map's legend.
 fn failure_label(verdict: crate::model::stress_field::Verdict) -> String {
-    use crate::model::failure::FailureCriterion;
     use crate::model::stress_field::Verdict;
     match verdict {
         Verdict::VonMises { .. } => "von Mises ≥ yield".into(),
-        Verdict::Lamina { criterion, .. } => format!(
-            "{} index ≥ 1",
-            match criterion {
-                FailureCriterion::MaxStress => "maximum-stress",
-                FailureCriterion::TsaiWu => "Tsai–Wu",
-                FailureCriterion::Hashin => "Hashin",
-            }
-        ),
+        Verdict::Lamina { criterion, .. } => format!("{} index ≥ 1", criterion.name()),
     }
 }

@@ -48,6 +48,17 @@ pub enum FailureCriterion {
     Hashin,
 }
 
+impl FailureCriterion {
+    /// The criterion's name in messages and legends.
+    pub fn name(self) -> &'static str {
+        match self {
+            FailureCriterion::MaxStress => "maximum stress",
+            FailureCriterion::TsaiWu => "Tsai–Wu",
+            FailureCriterion::Hashin => "Hashin",
+        }
+    }
+}
+
 /// How a ply fails.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FailureMode {

@@ -476,14 +476,11 @@ pub struct StressPeaks {
     pub first_failure: Option<FieldPeak>,
     /// The largest transverse shear resultant √(τ13² + τ23²) \[Pa\].
     pub transverse_shear: Option<FieldPeak>,
-    /// Instants observed.
-    pub samples: u64,
 }
 
 impl StressPeaks {
     /// Take the stresses `stresses` of `field` at time `t_s` into the peaks.
     pub fn observe(&mut self, field: &StressField, t_s: f64, stresses: &FieldStresses) {
-        self.samples += 1;
         let faces = field.faces.len();
         let threshold = field.failure_threshold();
         let mut first_here: Option<FieldPeak> = None;
