@@ -27,7 +27,12 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> anyhow::Resu
         .with_context(|| scenario.display().to_string())?;
     bar.finish();
     let title = format!(
-        "w_max/h of {} over TNT charge and standoff",
+        "w_max/h{} of {} over TNT charge and standoff",
+        if inputs.stresses.is_some() {
+            " and failure"
+        } else {
+            ""
+        },
         scenario
             .file_stem()
             .map_or_else(|| "the plate".into(), |n| n.to_string_lossy().into_owned())
