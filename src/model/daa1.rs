@@ -206,6 +206,10 @@ pub struct ModalSystem {
     /// [`crate::model::membrane`] beside its linear stiffness. `None`: the paper's linear
     /// model.
     pub membrane: Option<std::sync::Arc<VonKarman>>,
+    /// V_k(0) \[m/s\] per mode when the run starts in motion (the two-step approach's stage II,
+    /// [`crate::model::two_step`]: the Taylor velocity projected on the modes); empty: at rest,
+    /// W = V = 0 (Sec. 2.1).
+    pub initial_velocity_m_per_s: Vec<f64>,
 }
 
 impl ModalSystem {
@@ -246,6 +250,7 @@ impl ModalSystem {
             rotary: None,
             baffle: false,
             membrane: None,
+            initial_velocity_m_per_s: Vec::new(),
         }
     }
 
@@ -388,6 +393,7 @@ impl ModalSystem {
             rotary,
             baffle: false,
             membrane: None,
+            initial_velocity_m_per_s: Vec::new(),
         }
     }
 

@@ -124,9 +124,9 @@ impl Blocked {
     /// The blocked form of an exact stepper.
     pub fn from_exact(system: &ModalSystem, exact: &Exact) -> Blocked {
         let rows: [&[f64]; 12] = exact.coefficient_rows();
-        let initial_p = super::ModalStates::initial(system).p_pa;
+        let initial = super::ModalStates::initial(system);
         let zeros = vec![0.0; system.modes.len()];
-        let states: [&[f64]; 3] = [&zeros, &zeros, &initial_p];
+        let states: [&[f64]; 3] = [&zeros, &initial.v_m_per_s, &initial.p_pa];
         Blocked::new(system, Kind::Exact, &rows, &states)
     }
 

@@ -51,13 +51,18 @@ pub struct ModalStates {
 }
 
 impl ModalStates {
-    /// W = V = 0, p = c·P0 (Sec. 2.1).
+    /// W = V = 0, p = c·P0 (Sec. 2.1); V = [`ModalSystem::initial_velocity_m_per_s`] where
+    /// the system starts in motion.
     pub fn initial(system: &ModalSystem) -> ModalStates {
         let n = system.modes.len();
         let p0 = system.wave.peak_pressure_pa();
         ModalStates {
             w_m: vec![0.0; n],
-            v_m_per_s: vec![0.0; n],
+            v_m_per_s: if system.initial_velocity_m_per_s.is_empty() {
+                vec![0.0; n]
+            } else {
+                system.initial_velocity_m_per_s.clone()
+            },
             p_pa: system
                 .modes
                 .iter()

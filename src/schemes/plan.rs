@@ -37,6 +37,10 @@ pub struct Carries {
     pub membrane: bool,
     /// Structural damping 2ζω·Ẇ (`damping_ratio > 0`).
     pub damping: bool,
+    /// A start in motion, V(0) ≠ 0 (`solver.approach = "two_step"`, whose stage II starts
+    /// from the Taylor velocity): the NSFD and RK4 steppers start from the Sec. 2.1 state at
+    /// rest (their lagged acceleration assumes it).
+    pub initial_motion: bool,
 }
 
 /// What of a system the plan's decisions depend on: known from a built [`ModalSystem`]
@@ -76,11 +80,12 @@ impl Integrator {
     /// ρc·2ζω in the p row, [`super::exact::augmented_matrix`]), and so does the coupled matrix
     /// built from it; the rotary matrix has none.
     pub fn carries(self) -> Carries {
-        let exact = |fluid_coupling, rotary_inertia, damping| Carries {
+        let exact = |fluid_coupling, rotary_inertia, damping, initial_motion| Carries {
             fluid_coupling,
             rotary_inertia,
             membrane: true,
             damping,
+            initial_motion,
         };
         match self {
             Integrator::Nsfd | Integrator::Rk4 => Carries {
@@ -88,10 +93,22 @@ impl Integrator {
                 rotary_inertia: false,
                 membrane: false,
                 damping: false,
+                initial_motion: false,
             },
-            Integrator::Exact => exact(false, false, true),
-            Integrator::ExactRotary => exact(false, true, false),
-            Integrator::ExactCoupled { rotary } => exact(true, true, !rotary),
+            Integrator::Exact => exact(false, false, true, true),
+            Integrator::ExactRotary => exact(false, true, false, false),
+            Integrator::ExactCoupled { rotary } => exact(true, true, !rotary, false),
+        }
+    }
+
+    /// Its name in a refusal.
+    fn name(self) -> &'static str {
+        match self {
+            Integrator::Nsfd => "the paper's NSFD",
+            Integrator::Rk4 => "RK4",
+            Integrator::Exact => "the per-mode exact integrator",
+            Integrator::ExactRotary => "the rotary-inertia integrator",
+            Integrator::ExactCoupled { .. } => "the fluid-coupled integrator",
         }
     }
 
@@ -129,6 +146,10 @@ pub enum Refusal {
     )]
     LargeDeflectionNeedsExact { scheme: &'static str },
     #[error(
+        "solver.approach = \"two_step\" starts its stage II in motion (the Taylor velocity, Appendix C), which {integrator} does not carry: use scheme = \"exact\" without rotary inertia and with the diagonal added mass"
+    )]
+    InitialMotionNeedsExactPerMode { integrator: &'static str },
+    #[error(
         "structure.damping_ratio = {ratio} is not defined with solver.scheme = \"{scheme}\" here: {why}; the damping is integrated by the exact scheme without rotary inertia only, so use scheme = \"exact\" with rotary_inertia = false, or damping_ratio = 0 (the paper's undamped plate)"
     )]
     DampingNeedsExactPerMode {
@@ -165,6 +186,11 @@ pub fn check(system: &ModalSystem, request: &PlanRequest) -> Result<(), Refusal>
     }
     if system.membrane.is_some() && !carries.membrane {
         return Err(Refusal::LargeDeflectionNeedsExact { scheme });
+    }
+    if !system.initial_velocity_m_per_s.is_empty() && !carries.initial_motion {
+        return Err(Refusal::InitialMotionNeedsExactPerMode {
+            integrator: integrator.name(),
+        });
     }
     if system.structurally_damped() && !carries.damping {
         return Err(Refusal::DampingNeedsExactPerMode {
