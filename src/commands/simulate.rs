@@ -43,17 +43,19 @@ pub fn simulate(
     }
     s.check_setup_work(SetupFor::Run)?;
     super::say_warnings(console, &s.warnings());
-    let system = s.system(wave, structure)?;
-    let mut stress_output = if stresses {
-        Some(super::stress_output::StressOutput::of(
-            &s, structure, &system,
-        )?)
-    } else {
-        None
-    };
     let named = |e: simulate::SimulationError| super::CommandError::In {
         context: scenario.display().to_string(),
         source: Box::new(e),
+    };
+    let answer =
+        answer::Answer::of(&s, &wave, s.system(wave, structure)?, &solver).map_err(named)?;
+    let system = &answer.system;
+    let mut stress_output = if stresses {
+        Some(super::stress_output::StressOutput::of(
+            &s, structure, system,
+        )?)
+    } else {
+        None
     };
     // With --stresses every step's state is judged over the plate (the peak stress and the first
     // failure are results on the Δt grid, as the peak |w| is), and every output_every-th is a
@@ -70,7 +72,7 @@ pub fn simulate(
     // Stability, work (the stresses' included) and accuracy are all known before the first row
     // is written.
     let (checked, accuracy) = simulate::accuracy::checked_run(
-        &system,
+        system,
         &run_solver,
         stress_output.as_ref().map(|o| o.work()),
         Some(crate::files::interrupt::flag()),
@@ -176,7 +178,8 @@ pub fn simulate(
         rows_per_period: rows_per_period(system.fundamental_omega_rad_per_s(), &solver),
         output_every: solver.output_every,
     };
-    for line in summary_lines(&s, &system.wave, system.areal_mass_kg_per_m2, plate, &peak) {
+    let notes = answer.notes();
+    for line in summary_lines(&s, &wave, system.areal_mass_kg_per_m2, plate, &peak, &notes) {
         console.say(&line);
     }
     console.say(&accuracy.summary_line(solver.tolerance));
@@ -322,7 +325,9 @@ fn retarded(
         rows_per_period: rows_per_period(omega_air, &solver),
         output_every: solver.output_every,
     };
-    for line in summary_lines(s, &wave, ms, plate, &peak) {
+    let notes =
+        answer::Notes::of_stage(crate::model::two_step::stage_one(&s.fluid, &wave, ms).as_ref());
+    for line in summary_lines(s, &wave, ms, plate, &peak, &notes) {
         console.say(&line);
     }
     Ok(())
@@ -368,6 +373,7 @@ fn summary_lines(
     areal_mass_kg_per_m2: f64,
     plate: Option<&crate::model::plate::Plate>,
     peak: &Peak,
+    notes: &answer::Notes,
 ) -> Vec<String> {
     let mut lines = vec![format!(
         "peak |w| = {} m at t = {} s (over all {} time steps)",
@@ -395,6 +401,7 @@ fn summary_lines(
             lines.extend(far.warnings().into_iter().map(|w| format!("warning: {w}")));
         }
     }
+    lines.extend(notes.lines.iter().cloned());
     match plate {
         Some(plate) => {
             let ratio = peak.deflection_m / plate.thickness_m();
@@ -419,43 +426,47 @@ fn summary_lines(
                     crate::model::plate::SMALL_DEFLECTION_LIMIT
                 ));
             }
-            if let Some(w) = simulate::decay_warning(plate, wave.decay_time_s()) {
+            if notes.daa1_alone
+                && let Some(w) = simulate::decay_warning(plate, wave.decay_time_s())
+            {
                 lines.push(format!("warning: {w}"));
             }
         }
         None => lines.push("rigid plate: no thickness is given, so w_max/h is not computed".into()),
     }
-    let rows = match (peak.pressure.every_step, peak.pressure.samples) {
-        (true, n) => format!("the {n} time steps (t = 0 included)"),
-        (false, 1) => "the 1 output row".to_string(),
-        (false, n) => format!("the {n} output rows"),
-    };
-    let probe = if plate.is_some() {
-        "at the plate centre"
-    } else {
-        "on the rigid plate"
-    };
-    match peak.pressure.negative_warning(wave.peak_pressure_pa(), probe, &rows) {
-        Some(w) => lines.push(format!(
-            "warning: {w}{}",
-            if plate.is_none() {
-                " (solver.cavitation = true clamps it at zero, as the paper does for the rigid plate, Sec. 2.1)"
-            } else {
-                ""
-            }
-        )),
-        None => {
-            if let Some(r) = peak
-                .rows_per_period
-                .filter(|&r| r < ROWS_PER_PERIOD_FOR_PRESSURE && !peak.pressure.every_step)
-            {
-                let every = (peak.output_every as f64 * r / ROWS_PER_PERIOD_FOR_PRESSURE)
-                    .floor()
-                    .max(1.0);
-                lines.push(format!(
-                    "warning: the total pressure {probe} stays at or above zero at {rows}, but they sample only {} per in-air fundamental period, too few to see a dip below zero between them (water cannot sustain one, Sec. 5.2.2): set solver.output_every to at most {every} for {ROWS_PER_PERIOD_FOR_PRESSURE}",
-                    sig(r, 3)
-                ));
+    if notes.pressure_modelled {
+        let rows = match (peak.pressure.every_step, peak.pressure.samples) {
+            (true, n) => format!("the {n} time steps (t = 0 included)"),
+            (false, 1) => "the 1 output row".to_string(),
+            (false, n) => format!("the {n} output rows"),
+        };
+        let probe = if plate.is_some() {
+            "at the plate centre"
+        } else {
+            "on the rigid plate"
+        };
+        match peak.pressure.negative_warning(wave.peak_pressure_pa(), probe, &rows) {
+            Some(w) => lines.push(format!(
+                "warning: {w}{}",
+                if plate.is_none() {
+                    " (solver.cavitation = true clamps it at zero, as the paper does for the rigid plate, Sec. 2.1)"
+                } else {
+                    ""
+                }
+            )),
+            None => {
+                if let Some(r) = peak
+                    .rows_per_period
+                    .filter(|&r| r < ROWS_PER_PERIOD_FOR_PRESSURE && !peak.pressure.every_step)
+                {
+                    let every = (peak.output_every as f64 * r / ROWS_PER_PERIOD_FOR_PRESSURE)
+                        .floor()
+                        .max(1.0);
+                    lines.push(format!(
+                        "warning: the total pressure {probe} stays at or above zero at {rows}, but they sample only {} per in-air fundamental period, too few to see a dip below zero between them (water cannot sustain one, Sec. 5.2.2): set solver.output_every to at most {every} for {ROWS_PER_PERIOD_FOR_PRESSURE}",
+                        sig(r, 3)
+                    ));
+                }
             }
         }
     }
@@ -468,5 +479,6 @@ fn summary_lines(
     lines
 }
 
+mod answer;
 #[cfg(test)]
 mod tests;

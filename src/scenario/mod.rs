@@ -144,6 +144,9 @@ pub struct Scenario {
     pub strength: Option<Strength>,
     pub structure: Option<Structure>,
     pub solver: Option<Solver>,
+    /// `solver.approach`: which model answers a run ([`crate::model::two_step::Approach`]);
+    /// "daa1" (default) the paper's.
+    pub approach: crate::model::two_step::Approach,
     /// The charge–standoff grid of `sweep` (`[sweep]`); `simulate` runs the `[load]` point.
     pub sweep: Option<crate::sweep::SweepGrid>,
     /// Fields given that `fluid.model = "retarded"` does not use (the exact acoustics has its

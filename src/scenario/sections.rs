@@ -15,6 +15,7 @@ use crate::model::load::similitude::SimilitudeConstants;
 use crate::model::membrane::InplaneEdges;
 use crate::model::plate::Plate;
 use crate::model::plate::laminate::{Lamina, Laminate};
+use crate::model::two_step::Approach;
 use crate::schemes::Scheme;
 use crate::simulate::Solver;
 use crate::sweep::{Spacing, SweepAxis, SweepGrid};
@@ -29,7 +30,7 @@ mod sweep;
 
 pub(super) use load::{ExponentialLoad, StepLoad, TntLoad};
 use material::{IsotropicMaterial, LaminateMaterial};
-use solver::{RawSolver, parse_solver};
+use solver::{RawSolver, check_approach, parse_approach, parse_solver};
 use structure::{PlateSection, RigidSection};
 use sweep::{RawSweep, parse_sweep};
 
@@ -268,8 +269,10 @@ fn parse_typed<L: LoadSection, S: StructureSection>(
         // A rigid plate's areal added mass (a required field of its section).
         unused_by_retarded.push("structure.added_mass");
     }
-    Ok(Scenario {
+    let approach = parse_approach(v, raw.solver.as_ref())?;
+    let scenario = Scenario {
         file: file.to_path_buf(),
+        approach,
         unused_by_retarded,
         added_mass_missing,
         fluid,
@@ -286,7 +289,9 @@ fn parse_typed<L: LoadSection, S: StructureSection>(
             .map(|s| parse_solver(v, s, fluid_model))
             .transpose()?,
         sweep: raw.sweep.map(|s| parse_sweep(v, s)).transpose()?,
-    })
+    };
+    check_approach(v, approach, &scenario)?;
+    Ok(scenario)
 }
 
 fn absent_error(v: &Validator, what: &str) -> InputError {

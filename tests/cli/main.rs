@@ -3,6 +3,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod approach;
 mod bad_input;
 mod commands;
 mod examples;

@@ -11,6 +11,7 @@ pub(in crate::scenario) struct RawSolver {
     cavitation: Option<bool>,
     output_every: Option<i64>,
     tolerance: Option<f64>,
+    pub(in crate::scenario) approach: Option<String>,
 }
 
 pub(super) fn parse_solver(
@@ -67,4 +68,96 @@ pub(super) fn parse_solver(
         exact_output_interval: true,
         tolerance,
     })
+}
+
+/// `solver.approach`: "daa1" (default), "two_step" or "by_region" ([`Approach`]).
+pub(super) fn parse_approach(v: &Validator, s: Option<&RawSolver>) -> Result<Approach, InputError> {
+    match s.and_then(|s| s.approach.as_deref()) {
+        None | Some("daa1") => Ok(Approach::Daa1),
+        Some("two_step") => Ok(Approach::TwoStep),
+        Some("by_region") => Ok(Approach::ByRegion),
+        Some(other) => Err(v.err(
+            "solver.approach",
+            other,
+            "\"daa1\" (the paper's model, default), \"two_step\" (Appendix C) or \"by_region\" (the model of the load's region, Sec. 5.2.2)",
+        )),
+    }
+}
+
+/// The scenario's parts a two-step run (`approach` other than "daa1") cannot carry, refused by
+/// their fields: Appendix C is written for a plate under an exponential wave (stage I is
+/// Taylor's free plate, stage II the linear free vibration mode by mode), and its stage II starts
+/// in motion, which only the per-mode exact integrator carries.
+pub(super) fn check_approach(
+    v: &Validator,
+    approach: Approach,
+    scenario: &Scenario,
+) -> Result<(), InputError> {
+    if approach == Approach::Daa1 {
+        return Ok(());
+    }
+    let expected = |why: &str| {
+        format!(
+            "{why} with solver.approach = \"{}\" (the two-step approach of Appendix C); or approach = \"daa1\"",
+            approach.name()
+        )
+    };
+    if scenario.fluid_model == FluidModel::Retarded {
+        return Err(v.err("fluid.model", "retarded", &expected("\"daa1\"")));
+    }
+    if let Some(IncidentWave::Step { .. }) = scenario.load {
+        return Err(v.err(
+            "load.kind",
+            "step",
+            &expected("\"exponential\" or \"tnt\" (Taylor's stage I needs a decay time)"),
+        ));
+    }
+    match &scenario.structure {
+        Some(Structure::Rigid(_)) => {
+            return Err(v.err("structure.kind", "rigid", &expected("\"plate\"")));
+        }
+        Some(Structure::Plate {
+            plate, added_mass, ..
+        }) => {
+            if added_mass.is_coupled() {
+                return Err(v.err(
+                    "structure.added_mass",
+                    "rayleigh_coupled",
+                    &expected("a diagonal added mass (\"greenspon\", Appendix C's, \"improved\" or \"rayleigh\"), as stage II is written mode by mode (Eq. (C2))"),
+                ));
+            }
+            if plate.rotary_inertia {
+                return Err(v.err(
+                    "structure.rotary_inertia",
+                    "true",
+                    &expected("false (Eq. (C2) is the paper's FSDT without rotatory inertia)"),
+                ));
+            }
+        }
+        None => {}
+    }
+    if scenario.baffle {
+        return Err(v.err(
+            "structure.baffle",
+            "true",
+            &expected("false (stage I is Taylor's free plate in the plane wave)"),
+        ));
+    }
+    if scenario.large_deflection.is_some() {
+        return Err(v.err(
+            "structure.large_deflection",
+            "true",
+            &expected("false (stage II is the linear free vibration of Eq. (C2))"),
+        ));
+    }
+    if let Some(solver) = scenario.solver
+        && solver.scheme != Scheme::Exact
+    {
+        return Err(v.err(
+            "solver.scheme",
+            solver.scheme.name(),
+            &expected("\"exact\" (stage II starts in motion, from the Taylor velocity, which the NSFD and RK4 steppers here do not carry)"),
+        ));
+    }
+    Ok(())
 }
