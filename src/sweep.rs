@@ -26,6 +26,7 @@ use crate::model::fluid::added_mass::AddedMassModel;
 use crate::model::load::similitude::{SimilitudeConstants, shock_factor};
 use crate::model::plate::{MIN_DECAY_OVER_T0, Plate, SMALL_DEFLECTION_LIMIT};
 use crate::model::stress::field::{StressField, StressPeaks, Verdict};
+use crate::model::two_step::{self, Approach, Region, TWO_STEP_MAX_DECAY_OVER_T0};
 use crate::simulate::{MAX_MODE_STEPS, RunControl, SimulationError, Solver};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -35,7 +36,9 @@ pub struct InvalidReason {
     /// w_max/h > [`SMALL_DEFLECTION_LIMIT`] (Sec. 5.1), or in large deflection the slope above
     /// the moderate-rotation bound.
     pub deflection: bool,
-    /// τ/T0 < [`MIN_DECAY_OVER_T0`] (Sec. 5.2.2, Fig. 10).
+    /// τ/T0 outside the answering model's region (Sec. 5.2.2, Fig. 10): below
+    /// [`MIN_DECAY_OVER_T0`] for DAA1, at or above [`TWO_STEP_MAX_DECAY_OVER_T0`] for the
+    /// two-step; never in the band, where both run.
     pub cavitation: bool,
     /// The standoff is too close for a plane wave over the plate
     /// ([`crate::model::load::far_field::FarField::near_field`]; Sec. 2).
@@ -179,6 +182,8 @@ pub struct SweepInputs<'a> {
     /// How the stresses are judged, when the material's strengths are given (a verdict at every
     /// point); `None`: no stresses.
     pub stresses: Option<Verdict>,
+    /// `solver.approach`: which model answers each point ([`Approach::region`]).
+    pub approach: Approach,
 }
 
 /// One grid point's result.
@@ -211,6 +216,12 @@ pub struct SweepPoint {
     pub invalid_reason: Option<InvalidReason>,
     /// The stress verdict over the whole plate, with the material's strengths.
     pub stress: Option<PointStress>,
+    /// The model that answered the point when `solver.approach` is not "daa1" (`None`: DAA1,
+    /// the paper's model, by default).
+    pub answered_by: Option<Region>,
+    /// In the band between the paper's two regions: |w_DAA1 − w_two-step| / the larger, the
+    /// stated model uncertainty of the point's answer.
+    pub model_spread: Option<f64>,
 }
 
 /// The stress verdict of one grid point ([`crate::model::stress::field::StressPeaks`] over the
@@ -250,10 +261,13 @@ pub enum SweepError {
     #[error("the stress verdict of the sweep")]
     Stresses(#[from] crate::model::stress::field::StressFieldError),
     #[error(
-        "this sweep needs {total:.3e} mode-steps ({points} points × {per_point:.3e} each), more than the limit of {MAX_MODE_STEPS:e} (about two minutes): lower sweep.charge_mass.points or sweep.standoff.points, or lighten each point (raise solver.time_step or solver.output_every with scheme = \"exact\", shorten solver.duration, lower structure.modes)"
+        "this sweep needs {total:.3e} mode-steps ({points} points × {per_point:.3e} each{}), more than the limit of {MAX_MODE_STEPS:e} (about two minutes): lower sweep.charge_mass.points or sweep.standoff.points, or lighten each point (raise solver.time_step or solver.output_every with scheme = \"exact\", shorten solver.duration, lower structure.modes)",
+        if *band_points > 0 { format!(", the {band_points} in the band between the paper's two regions twice: they run both models") } else { String::new() }
     )]
     TooMuchWork {
         points: usize,
+        /// Of them, the points in the band (`approach = "by_region"`), which run both models.
+        band_points: usize,
         per_point: f64,
         total: f64,
     },
@@ -406,30 +420,43 @@ fn point_with(
     standoff_m: f64,
 ) -> Result<SweepPoint, SimulationError> {
     let wave = inputs.constants.wave(charge_mass_kg, standoff_m);
-    let system = inputs.system_spec().build(wave, exact)?;
+    let daa1 = inputs.system_spec().build(wave, exact)?;
+    let decay_time_s = wave.decay_time_s();
+    let tau_over_t0 = decay_time_s / inputs.plate.reference_period_t0_s();
+    let region = inputs.approach.region(tau_over_t0);
+    let two_step_system = || -> Result<_, SimulationError> {
+        let stage = two_step::stage_one(&inputs.fluid, &wave, daa1.areal_mass_kg_per_m2)
+            .ok_or(two_step::TwoStepError::NeedsExponentialWave)?;
+        Ok(two_step::free_response(&daa1, &stage)?)
+    };
     let mut peaks = StressPeaks::default();
-    // NSFD and RK4 points are refused where the scheme's error in the peak passes
-    // solver.tolerance, as in `simulate` (the exact scheme passes without a run).
-    let (checked, _) = crate::simulate::accuracy::checked_run(
-        &system,
-        &inputs.solver,
-        None,
-        Some(crate::files::interrupt::flag()),
-    )?;
-    let summary = checked.run(
-        &[],
-        RunControl {
-            cancel: Some(crate::files::interrupt::flag()),
-            states: field.is_some(),
-            ..RunControl::default()
-        },
-        |sample, _, w_m| {
-            if let Some(field) = field {
-                peaks.observe(field, sample.t_s, &field.stresses(w_m));
+    let (summary, peaks, model_spread) = match region {
+        Region::Daa1 => {
+            let summary = run_point(inputs, &daa1, field, &mut peaks)?;
+            (summary, peaks, None)
+        }
+        Region::TwoStep => {
+            let summary = run_point(inputs, &two_step_system()?, field, &mut peaks)?;
+            (summary, peaks, None)
+        }
+        Region::Band => {
+            // Both run; the larger peak answers (its stresses with it).
+            let mut other = StressPeaks::default();
+            let by_daa1 = run_point(inputs, &daa1, field, &mut peaks)?;
+            let by_two_step = run_point(inputs, &two_step_system()?, field, &mut other)?;
+            let (w_d, w_t) = (
+                by_daa1.peak_abs_deflection_m,
+                by_two_step.peak_abs_deflection_m,
+            );
+            let spread = Some((w_d - w_t).abs() / w_d.max(w_t));
+            if w_t > w_d {
+                (by_two_step, other, spread)
+            } else {
+                (by_daa1, peaks, spread)
             }
-            Ok(())
-        },
-    )?;
+        }
+    };
+    let system = &daa1;
     let stress = field.and_then(|field| {
         let max_judged = peaks.judged?.value;
         Some(PointStress {
@@ -438,15 +465,19 @@ fn point_with(
             fails: peaks.fails(),
         })
     });
-    let decay_time_s = wave.decay_time_s();
     let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();
-    let tau_over_t0 = decay_time_s / inputs.plate.reference_period_t0_s();
+    // The τ/T0 bound of the model that answered (Sec. 5.2.2).
+    let outside_region = match region {
+        Region::Daa1 => tau_over_t0 < MIN_DECAY_OVER_T0,
+        Region::TwoStep => tau_over_t0 >= TWO_STEP_MAX_DECAY_OVER_T0,
+        Region::Band => false,
+    };
     let invalid_reason = match summary.peak_slope_rad {
         Some(slope) => InvalidReason::of_bounds(
             slope > crate::model::membrane::MODERATE_ROTATION_LIMIT_RAD,
-            tau_over_t0 < MIN_DECAY_OVER_T0,
+            outside_region,
         ),
-        None => InvalidReason::of(w_max_over_h, tau_over_t0),
+        None => InvalidReason::of_bounds(w_max_over_h > SMALL_DEFLECTION_LIMIT, outside_region),
     };
     let far = crate::model::load::far_field::FarField::of(
         &inputs.constants,
@@ -473,7 +504,40 @@ fn point_with(
         largest_slope_rad: summary.peak_slope_rad,
         invalid_reason,
         stress,
+        answered_by: (inputs.approach != Approach::Daa1).then_some(region),
+        model_spread,
     })
+}
+
+/// One run of a point's system, its stresses judged into `peaks` where `field` is given.
+fn run_point(
+    inputs: &SweepInputs,
+    system: &crate::model::daa1::ModalSystem,
+    field: Option<&StressField>,
+    peaks: &mut StressPeaks,
+) -> Result<crate::simulate::RunSummary, SimulationError> {
+    // NSFD and RK4 points are refused where the scheme's error in the peak passes
+    // solver.tolerance, as in `simulate` (the exact scheme passes without a run).
+    let (checked, _) = crate::simulate::accuracy::checked_run(
+        system,
+        &inputs.solver,
+        None,
+        Some(crate::files::interrupt::flag()),
+    )?;
+    checked.run(
+        &[],
+        RunControl {
+            cancel: Some(crate::files::interrupt::flag()),
+            states: field.is_some(),
+            ..RunControl::default()
+        },
+        |sample, _, w_m| {
+            if let Some(field) = field {
+                peaks.observe(field, sample.t_s, &field.stresses(w_m));
+            }
+            Ok(())
+        },
+    )
 }
 
 /// Run every point of `grid` on `threads` threads (each point is independent), calling
@@ -504,10 +568,20 @@ pub fn run(
     );
     let stepping = with_fastest_stepping(inputs);
     let per_point = point_work_mode_steps(&stepping);
-    let total = per_point * grid_points.len() as f64;
+    // A point in the band runs both models (its load's τ/T0 is known before its run).
+    let t0_s = inputs.plate.reference_period_t0_s();
+    let band_points = grid_points
+        .iter()
+        .filter(|&&(c, r)| {
+            let tau_over_t0 = inputs.constants.wave(c, r).decay_time_s() / t0_s;
+            inputs.approach.region(tau_over_t0) == Region::Band
+        })
+        .count();
+    let total = per_point * (grid_points.len() + band_points) as f64;
     if total > MAX_MODE_STEPS {
         return Err(SweepError::TooMuchWork {
             points: grid_points.len(),
+            band_points,
             per_point,
             total,
         });
@@ -580,6 +654,11 @@ pub const CSV_HEADER_LARGE_DEFLECTION: &str = "charge_mass_kg,standoff_m,peak_pr
 pub const CSV_STRESS_COLUMNS: &str = "max_stress_pa,stress_over_yield,fails";
 pub const CSV_FAILURE_COLUMNS: &str = "max_failure_index,fails";
 
+/// The columns a sweep with `solver.approach` other than "daa1" appends after `invalid_reason`:
+/// the model that answered ("daa1", "two_step" or "band") and, in the band, the spread between
+/// the two models' peaks (|Δw|/the larger; empty elsewhere).
+pub const CSV_APPROACH_COLUMNS: &str = "approach,model_spread";
+
 impl SweepPoint {
     /// The `invalid_reason` cell ([`InvalidReason::label`]; "large_rotation" in place of
     /// "large_deflection" for a large-deflection point), empty when valid.
@@ -594,10 +673,12 @@ impl SweepPoint {
 pub fn to_csv(points: &[SweepPoint], stresses: Option<Verdict>) -> String {
     use crate::numfmt::sig10;
     let large = points.iter().any(|p| p.largest_slope_rad.is_some());
-    let base = if large {
-        CSV_HEADER_LARGE_DEFLECTION
-    } else {
-        CSV_HEADER
+    let answered = points.iter().any(|p| p.answered_by.is_some());
+    let base = match (large, answered) {
+        (false, false) => CSV_HEADER.to_string(),
+        (true, false) => CSV_HEADER_LARGE_DEFLECTION.to_string(),
+        (false, true) => format!("{CSV_HEADER},{CSV_APPROACH_COLUMNS}"),
+        (true, true) => format!("{CSV_HEADER_LARGE_DEFLECTION},{CSV_APPROACH_COLUMNS}"),
     };
     let header = match stresses {
         None => base.to_string(),
@@ -626,6 +707,10 @@ pub fn to_csv(points: &[SweepPoint], stresses: Option<Verdict>) -> String {
             let mut cells: Vec<String> = numbers.into_iter().map(sig10).collect();
             cells.push(p.valid().to_string());
             cells.push(p.invalid_label());
+            if answered {
+                cells.push(p.answered_by.map_or("daa1", Region::name).to_string());
+                cells.push(p.model_spread.map_or(String::new(), sig10));
+            }
             if let (Some(verdict), Some(st)) = (stresses, p.stress) {
                 cells.push(sig10(st.max_judged));
                 if matches!(verdict, Verdict::VonMises { .. }) {

@@ -74,14 +74,24 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> super::Comma
         ),
         None => format!("w_max/h > {SMALL_DEFLECTION_LIMIT}"),
     };
+    let tau_bound = match inputs.approach {
+        crate::model::two_step::Approach::Daa1 => format!("τ/T0 < {MIN_DECAY_OVER_T0}"),
+        _ => format!(
+            "τ/T0 outside the answering model's region (DAA1 τ/T0 ≥ {MIN_DECAY_OVER_T0}, the two-step τ/T0 < {}, Sec. 5.2.2)",
+            crate::model::two_step::TWO_STEP_MAX_DECAY_OVER_T0
+        ),
+    };
     console.say(&format!(
-        "{}: {total} points ({} charges × {} standoffs) on {threads} threads in {} s; {invalid} outside the model's validity ({large} with {deflection_bound}, {cavitation} with τ/T0 < {MIN_DECAY_OVER_T0}, T0 = 1/(4 f0), {far_field} outside the far field, src/model/load/far_field.rs); {negative} with a total pressure below zero at the plate centre (min_p_total_pa; Sec. 5.2.2's nonphysical suction); written to {}",
+        "{}: {total} points ({} charges × {} standoffs) on {threads} threads in {} s; {invalid} outside the model's validity ({large} with {deflection_bound}, {cavitation} with {tau_bound}, T0 = 1/(4 f0), {far_field} outside the far field, src/model/load/far_field.rs); {negative} with a total pressure below zero at the plate centre (min_p_total_pa; Sec. 5.2.2's nonphysical suction); written to {}",
         scenario.display(),
         charges.len(),
         standoffs.len(),
         sig(started.elapsed().as_secs_f64(), 3),
         w.folder.display()
     ));
+    if inputs.approach != crate::model::two_step::Approach::Daa1 {
+        console.say(&approach_line(&inputs, &points));
+    }
     match inputs.stresses {
         Some(verdict) => {
             let fails = points
@@ -105,6 +115,38 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> super::Comma
         ),
     }
     Ok(())
+}
+
+/// How many points each model answered (`solver.approach`), how many of them validly, and the
+/// band's largest spread.
+fn approach_line(
+    inputs: &crate::sweep::SweepInputs,
+    points: &[crate::sweep::SweepPoint],
+) -> String {
+    use crate::model::two_step::Region;
+    let of = |region: Region| {
+        let answered: Vec<_> = points
+            .iter()
+            .filter(|p| p.answered_by == Some(region))
+            .collect();
+        let valid = answered.iter().filter(|p| p.valid()).count();
+        (answered.len(), valid)
+    };
+    let ((d, dv), (t, tv), (b, bv)) = (of(Region::Daa1), of(Region::TwoStep), of(Region::Band));
+    let spread = points
+        .iter()
+        .filter_map(|p| p.model_spread)
+        .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+    format!(
+        "approach = \"{}\": {d} points answered by DAA1 ({dv} valid), {t} by the two-step approach ({tv} valid), {b} in the band between the regions ({bv} valid; both models run, the larger peak answers{}); {} of {} answered validly",
+        inputs.approach.name(),
+        spread.map_or(String::new(), |s| format!(
+            ", largest model spread {}",
+            crate::numfmt::percent(s)
+        )),
+        dv + tv + bv,
+        points.len()
+    )
 }
 
 /// What failing means for `verdict`, for the console and the map's legend.

@@ -21,6 +21,8 @@ const DEFLECTION_LEVELS: [f64; 10] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0,
 /// rising to the right, so that the iso-lines and marks under it stay readable and an overlap
 /// with another bound's hatching is a cross-hatch.
 const LARGE_DEFLECTION_SHADE: &str = "fill=\"url(#hatch-deflection)\"";
+/// The paper's region boundaries τ/T0 = 0.57 and 2.1 on a map with `solver.approach`.
+const REGION_STYLE: &str = "stroke=\"#2e7d32\" stroke-width=\"2\" stroke-dasharray=\"9,3,2,3\"";
 /// The shade of a point below τ/T0 = 2.1, where cavitation matters (Sec. 5.2.2): blue hatching
 /// falling to the right.
 const CAVITATION_SHADE: &str = "fill=\"url(#hatch-cavitation)\"";
@@ -352,6 +354,37 @@ pub fn sweep_svg(
         let (lx, ly) = labels.place(&candidates, &label, 11);
         s.push_str(&self::label(lx, ly, 11, &label));
     }
+    // With solver.approach, the paper's two regions (Sec. 5.2.2): the τ/T0 iso-lines at 0.57
+    // and 2.1, each labelled with the models on its two sides.
+    let approach = points.iter().any(|p| p.answered_by.is_some());
+    let mut region_drawn = false;
+    if approach {
+        let tau = |i: usize, j: usize| at(i, j).tau_over_t0;
+        for (level, name) in [
+            (
+                crate::model::two_step::TWO_STEP_MAX_DECAY_OVER_T0,
+                "two-step | band",
+            ),
+            (crate::model::plate::MIN_DECAY_OVER_T0, "band | DAA1"),
+        ] {
+            let segments = iso_segments(&xs, &ys, &tau, level);
+            if segments.is_empty() {
+                continue;
+            }
+            region_drawn = true;
+            for seg in &segments {
+                s.push_str(&polyline(seg, REGION_STYLE));
+            }
+            let n = segments.len();
+            let candidates: Vec<(f64, f64)> = [n / 2, n / 3, 2 * n / 3, n / 6, 5 * n / 6, 0, n - 1]
+                .iter()
+                .map(|&k| segments[k.min(n - 1)])
+                .map(|[(ax, ay), (bx, by)]| ((ax + bx) / 2.0 + 3.0, (ay + by) / 2.0 - 3.0))
+                .collect();
+            let (lx, ly) = labels.place(&candidates, name, 10);
+            s.push_str(&self::label(lx, ly, 10, name));
+        }
+    }
     // The failure boundary: the failure ratio's iso-line at 1, and a cross on each failing point.
     if failure.is_some() {
         let ratio = |i: usize, j: usize| at(i, j).stress.map_or(f64::NAN, |st| st.failure_ratio);
@@ -404,11 +437,21 @@ pub fn sweep_svg(
                 "invalid: w_max/h &gt; 0.5"
             },
         ),
-        (CAVITATION_SHADE, "invalid: τ/T0 &lt; 2.1"),
+        (
+            CAVITATION_SHADE,
+            if approach {
+                "invalid: τ/T0 off its region"
+            } else {
+                "invalid: τ/T0 &lt; 2.1"
+            },
+        ),
     ]
     .into_iter()
     .map(|(style, label)| (style, label.to_string()))
     .collect();
+    if region_drawn {
+        entries.push((REGION_STYLE, "regions: τ/T0 = 0.57 | 2.1".to_string()));
+    }
     // Where both bounds fail the two hatchings cross: an entry of its own, where a point has it.
     if points.iter().any(|p| {
         p.invalid_reason

@@ -649,6 +649,7 @@ impl Scenario {
                 baffle: self.baffle,
                 large_deflection: self.large_deflection,
                 stresses: self.stress_verdict().filter(|v| v.judges()),
+                approach: self.approach,
             },
             grid,
         ))

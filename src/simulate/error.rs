@@ -85,6 +85,9 @@ pub enum SimulationError {
     NonFinite(#[from] crate::model::daa1::NonFinite),
     #[error(transparent)]
     Membrane(#[from] crate::model::membrane::MembraneError),
+    /// The two-step's stage II cannot be written from this system ([`crate::model::two_step`]).
+    #[error(transparent)]
+    TwoStep(#[from] crate::model::two_step::TwoStepError),
     #[error(transparent)]
     StaticNotConverged(#[from] crate::model::membrane::NotConverged),
     #[error(

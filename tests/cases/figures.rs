@@ -293,7 +293,13 @@ fn every_figure_renders_to_png_with_ink_and_data() {
 /// the canvas (the failure map's longer legend included).
 #[test]
 fn the_sweep_map_renders_to_png() {
-    for map in ["sweep", "sweep_large_deflection", "sweep_failure"] {
+    for map in [
+        "sweep",
+        "sweep_large_deflection",
+        "sweep_failure",
+        "sweep_by_region",
+        "sweep_panel_by_region",
+    ] {
         let svg = std::fs::read_to_string(
             Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("docs/{map}/sweep.svg")),
         )
@@ -376,6 +382,8 @@ fn a_map_of_invalid_points_only_stays_legible() {
                     failure_ratio: 2.0 * w_max_over_h,
                     fails: true,
                 }),
+                answered_by: None,
+                model_spread: None,
             });
         }
     }

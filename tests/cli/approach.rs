@@ -204,3 +204,37 @@ fn two_step_refuses_what_it_does_not_carry() {
         }
     }
 }
+
+/// The README's row for the two-step on its steel panel (`examples/scenarios/my_panel.toml`,
+/// τ/T0 = 0.10) is what `simulate` prints for it, with `two_step` and `by_region` alike.
+#[test]
+fn the_readme_two_step_row_is_the_panels_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let panel = std::fs::read_to_string(root.join("examples/scenarios/my_panel.toml")).unwrap();
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let mut peaks = Vec::new();
+    for approach in ["two_step", "by_region"] {
+        let p = dir.path().join(format!("{approach}.toml"));
+        std::fs::write(
+            &p,
+            panel.replace(
+                "output_every = 10",
+                &format!("output_every = 10\napproach = \"{approach}\""),
+            ),
+        )
+        .unwrap();
+        let (peak, err) = simulate(&p);
+        assert!(err.contains("τ/T0 = 0.101"), "{err}");
+        peaks.push(peak.parse::<f64>().unwrap());
+    }
+    assert_eq!(
+        peaks[0], peaks[1],
+        "by_region answers with the two-step here"
+    );
+    let row = format!(
+        "| `approach = \"two_step\"` (or `\"by_region\"`) in `[solver]` | {:.1} mm |",
+        peaks[0] * 1e3
+    );
+    assert!(readme.contains(&row), "README should have: {row}");
+}

@@ -667,6 +667,108 @@ fn the_readme_counts_of_the_threat_map_are_the_maps() {
     assert!(readme.contains(&sentence), "README should say: {sentence}");
 }
 
+/// The guide's counts of the by-region maps (`docs/sweep_by_region/`, `docs/sweep_panel_by_region/`,
+/// kept the ones `sweep` writes by the CI drift check) are those of their CSVs, against the
+/// linear and large-deflection maps of the same grid.
+#[test]
+fn the_by_region_counts_are_the_maps() {
+    let rows = |map: &str| -> (Vec<String>, Vec<Vec<String>>) {
+        let csv = std::fs::read_to_string(root().join(format!("docs/{map}/sweep.csv"))).unwrap();
+        let mut lines = csv.lines();
+        let header = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_string)
+            .collect();
+        let rows = lines
+            .map(|l| l.split(',').map(str::to_string).collect())
+            .collect();
+        (header, rows)
+    };
+    let column = |header: &[String], name: &str| header.iter().position(|h| h == name).unwrap();
+    let valid_count = |map: &str| {
+        let (h, r) = rows(map);
+        let v = column(&h, "valid");
+        r.iter().filter(|row| row[v] == "true").count()
+    };
+    let (header, by_region) = rows("sweep_by_region");
+    let (valid, approach, spread) = (
+        column(&header, "valid"),
+        column(&header, "approach"),
+        column(&header, "model_spread"),
+    );
+    let answered = |model: &str| by_region.iter().filter(|r| r[approach] == model).count();
+    let answered_valid = |model: &str| {
+        by_region
+            .iter()
+            .filter(|r| r[approach] == model && r[valid] == "true")
+            .count()
+    };
+    let largest_spread = by_region
+        .iter()
+        .filter(|r| !r[spread].is_empty())
+        .map(|r| r[spread].parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    let valid_by_region = by_region.iter().filter(|r| r[valid] == "true").count();
+    let (linear, large) = (valid_count("sweep"), valid_count("sweep_large_deflection"));
+    let largest_spread = format!("{} %", undex_daa::numfmt::sig(100.0 * largest_spread, 3));
+    let sentence = format!(
+        "By region {valid_by_region} of the {} points are answered validly: {} by DAA1 ({} of them valid) and {} in the band ({} valid), against {linear} by DAA1 alone and {large} in large deflection; the largest model spread in the band is {largest_spread}.",
+        by_region.len(),
+        answered("daa1"),
+        answered_valid("daa1"),
+        answered("band"),
+        answered_valid("band"),
+    );
+    let guide = squeezed(&guide());
+    assert!(
+        guide.contains(&squeezed(&sentence)),
+        "docs/sweep.md should say: {sentence}"
+    );
+    assert_eq!(
+        answered("two_step"),
+        0,
+        "the CFRP map has no point below τ/T0 = 0.57"
+    );
+    let readme = format!(
+        "Answered by the model of each point's region (`approach = \"by_region\"`, Sec. 5.2.2), {valid_by_region} of the {} points are answered validly, against {linear} by DAA1 alone and {large} in large deflection",
+        by_region.len()
+    );
+    assert!(guide.contains(&readme), "README should say: {readme}");
+    // No point below τ/T0 = 0.57 is invalid for τ/T0 (the done-when of the by-region map).
+    let (ph, panel) = rows("sweep_panel_by_region");
+    let (tau, pv, pa) = (
+        column(&ph, "tau_over_t0"),
+        column(&ph, "valid"),
+        column(&ph, "approach"),
+    );
+    for (h, r) in [(&header, &by_region), (&ph, &panel)] {
+        let (tau, reason) = (column(h, "tau_over_t0"), column(h, "invalid_reason"));
+        for row in r.iter() {
+            if row[tau].parse::<f64>().unwrap() < 0.57 {
+                assert!(!row[reason].contains("cavitation"), "{row:?}");
+            }
+        }
+    }
+    let panel_valid = panel.iter().filter(|r| r[pv] == "true").count();
+    // Every panel point is below τ/T0 = 0.57, so DAA1 alone would mark each invalid (τ/T0 < 2.1).
+    assert!(
+        panel
+            .iter()
+            .all(|r| r[pa] == "two_step" && r[tau].parse::<f64>().unwrap() < 0.57)
+    );
+    let sentence = format!(
+        "On the panel {panel_valid} of the {} points are answered validly, every one by the two-step approach (DAA1 alone: 0 of {}).",
+        panel.len(),
+        panel.len()
+    );
+    assert!(
+        guide.contains(&sentence),
+        "docs/sweep.md should say: {sentence}"
+    );
+}
+
 /// The ranges `docs/scenario.md` gives for the scenario keys are those the reader enforces
 /// (`src/scenario/ranges.rs`): each "lo to hi (`NAME`)" of its table against the constant.
 #[test]

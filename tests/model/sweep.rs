@@ -391,3 +391,82 @@ fn a_sweep_marks_the_near_field_and_gives_the_lowest_total_pressure() {
         );
     }
 }
+
+/// `solver.approach = "by_region"` in `sweep`: every point is answered by the model of its
+/// region (Sec. 5.2.2) with the peak that model's own sweep gives there, the band's points by
+/// the larger of the two with their spread; τ/T0 is an invalid reason only outside the
+/// answering model's region; the CSV gains `approach,model_spread`. On the steel panel of the
+/// README (τ/T0 ≈ 0.1, the two-step's region) and the CFRP example (DAA1's region and the band).
+#[test]
+fn by_region_answers_every_point_with_the_model_of_its_region() {
+    use undex_daa::model::two_step::{Approach, Region};
+    let panel = include_str!("../../examples/scenarios/my_panel.toml").to_string()
+        + "\n[sweep]\ncharge_mass = { from = 1.0, to = 100.0, points = 3, spacing = \"log\" }\nstandoff = { from = 5.0, to = 50.0, points = 3, spacing = \"log\" }\n";
+    let cfrp = example();
+    let panel = Scenario::parse(std::path::Path::new("panel.toml"), &panel).unwrap();
+    let mut regions_seen = Vec::new();
+    for s in [&cfrp, &panel] {
+        let grid = s.sweep.unwrap();
+        let base = inputs(s);
+        let run_with = |approach| {
+            sweep::run(
+                &SweepInputs {
+                    approach,
+                    ..base.clone()
+                },
+                &grid,
+                2,
+                &|_| {},
+            )
+            .unwrap()
+        };
+        let (daa1, two_step, by_region) = (
+            run_with(Approach::Daa1),
+            run_with(Approach::TwoStep),
+            run_with(Approach::ByRegion),
+        );
+        for ((d, t), b) in daa1.iter().zip(&two_step).zip(&by_region) {
+            let region = Region::of(b.tau_over_t0);
+            regions_seen.push(region);
+            assert_eq!(b.answered_by, Some(region));
+            let expected = match region {
+                Region::Daa1 => d.w_max_m,
+                Region::TwoStep => t.w_max_m,
+                Region::Band => d.w_max_m.max(t.w_max_m),
+            };
+            assert_eq!(b.w_max_m, expected, "{b:?}");
+            let spread = (d.w_max_m - t.w_max_m).abs() / d.w_max_m.max(t.w_max_m);
+            assert_eq!(b.model_spread, (region == Region::Band).then_some(spread));
+            let outside = match region {
+                Region::Daa1 => b.tau_over_t0 < 2.1,
+                Region::TwoStep => b.tau_over_t0 >= 0.57,
+                Region::Band => false,
+            };
+            assert!(!outside);
+            assert!(!b.invalid_reason.is_some_and(|r| r.cavitation()), "{b:?}");
+            assert_eq!(d.answered_by, None, "the default approach adds no column");
+        }
+        let csv = sweep::to_csv(&by_region, None);
+        assert!(
+            csv.lines()
+                .next()
+                .unwrap()
+                .ends_with("valid,invalid_reason,approach,model_spread"),
+            "{csv}"
+        );
+        // Forced, the two-step outside its region is marked by the τ/T0 bound.
+        for t in &two_step {
+            assert_eq!(
+                t.invalid_reason.is_some_and(|r| r.cavitation()),
+                t.tau_over_t0 >= 0.57,
+                "{t:?}"
+            );
+        }
+    }
+    for region in [Region::Daa1, Region::TwoStep, Region::Band] {
+        assert!(
+            regions_seen.contains(&region),
+            "{region:?} not on the grids"
+        );
+    }
+}
