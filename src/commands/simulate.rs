@@ -47,8 +47,19 @@ pub fn simulate(
         context: scenario.display().to_string(),
         source: Box::new(e),
     };
-    let answer =
-        answer::Answer::of(&s, &wave, s.system(wave, structure)?, &solver).map_err(named)?;
+    let plate = match structure {
+        crate::model::daa1::Structure::Plate { plate, .. } => Some(plate),
+        crate::model::daa1::Structure::Rigid(_) => None,
+    };
+    let answer = simulate::answer::Answer::of(
+        s.approach,
+        &s.fluid,
+        plate,
+        &wave,
+        s.system(wave, structure)?,
+        &solver,
+    )
+    .map_err(named)?;
     let system = &answer.system;
     let mut stress_output = if stresses {
         Some(super::stress_output::StressOutput::of(
@@ -163,10 +174,6 @@ pub fn simulate(
             summary
         }
     };
-    let plate = match &s.structure {
-        Some(crate::model::daa1::Structure::Plate { plate, .. }) => Some(plate),
-        _ => None,
-    };
     let peak = Peak {
         deflection_m: summary.peak_abs_deflection_m,
         time_s: summary.peak_time_s,
@@ -178,7 +185,7 @@ pub fn simulate(
         rows_per_period: rows_per_period(system.fundamental_omega_rad_per_s(), &solver),
         output_every: solver.output_every,
     };
-    let notes = answer.notes();
+    let notes = answer::notes(&answer);
     for line in summary_lines(&s, &wave, system.areal_mass_kg_per_m2, plate, &peak, &notes) {
         console.say(&line);
     }

@@ -196,6 +196,7 @@ where
 }
 
 pub mod accuracy;
+pub mod answer;
 mod blocked;
 mod check;
 mod csv;
