@@ -1,7 +1,7 @@
 //! Benches of the inner loops: 1000 steps of each scheme over the 144 modes of the thick CFRP
 //! Table 5 workload, the blocked step loops `simulate` runs, a whole short run with output, the
-//! 144-mode exact added-mass matrix, and the exact-acoustics memory sum (blocked FFT against
-//! direct). `cargo bench` (optionally `cargo bench -- NAME` to run the benches whose name
+//! 144-mode exact added-mass matrix, the exact-acoustics memory sum (blocked FFT against
+//! direct), and the two-step's stage II against DAA1 on the same plate. `cargo bench` (optionally `cargo bench -- NAME` to run the benches whose name
 //! contains NAME).
 //!
 //! A small harness of its own (no benchmarking crate: the gate's `cargo test` builds every
@@ -186,8 +186,53 @@ fn memory_sum(h: &Harness) {
     }
 }
 
+/// Issue 43's cost target: the two-step's stage II is no slower than DAA1 on the same plate.
+/// The thick CFRP plate (144 modes, Greenspon) under Table 4 case 1's load, 5 ms at 0.1 µs with
+/// the exact scheme stepping from output to output (every 100 steps), as `simulate` runs
+/// `examples/scenarios/cfrp_sweep.toml`, once with DAA1 and once with `approach = "two_step"`.
+fn two_step_against_daa1(h: &Harness) {
+    use undex_daa::model::daa1::ModalSystem;
+    use undex_daa::model::fluid::Fluid;
+    use undex_daa::model::fluid::added_mass::AddedMassModel;
+    use undex_daa::model::load::incident::IncidentWave;
+    use undex_daa::model::two_step::{free_response, stage_one};
+    let paper = undex_daa::paper::Paper::bundled().unwrap();
+    let plate = paper.cfrp_plate(
+        undex_daa::paper::THICK_SIDE_M,
+        undex_daa::model::readings::CfrpStacking::default(),
+    );
+    let wave = IncidentWave::Exponential {
+        peak_pressure_pa: 2.3e6,
+        decay_time_s: 0.024e-3,
+    };
+    let daa1 = ModalSystem::plate(
+        Fluid::SEA_WATER,
+        wave,
+        &plate,
+        12,
+        AddedMassModel::Greenspon,
+    );
+    let stage = stage_one(&Fluid::SEA_WATER, &wave, plate.areal_mass_kg_per_m2()).unwrap();
+    let two = free_response(&daa1, &stage).unwrap();
+    let solver = Solver {
+        output_every: 100,
+        ..undex_daa::simulate::solver(Scheme::Exact, 1e-7, 5e-3)
+    };
+    for (name, sys) in [
+        ("daa1_exact_run_5ms_144_modes", &daa1),
+        ("two_step_exact_run_5ms_144_modes", &two),
+    ] {
+        h.bench(
+            name,
+            || (),
+            |()| undex_daa::simulate::simulate(black_box(sys), &solver, &[]).unwrap(),
+        );
+    }
+}
+
 fn main() {
     let h = Harness::from_args();
+    two_step_against_daa1(&h);
     steps(&h);
     added_mass(&h);
     memory_sum(&h);

@@ -2,6 +2,7 @@
 //! deflection and peak strain energy against the applied impulse, DAA1 without cavitation
 //! (improved added mass, 36 modes) against the two-step approach (Appendix C).
 
+use super::two_step_path;
 use crate::harness::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
 use crate::harness::compare::{Check, CheckList, Kind, Relation, Tolerance};
@@ -70,10 +71,27 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             decay_time_s: tau_s,
         };
         let sys = ModalSystem::plate(water, wave, &plate, 6, AddedMassModel::PAPER_IMPROVED);
-        let hist = simulate(&sys, &solver(Scheme::Nsfd, paper::TIME_STEP_S, 1e-3), &[])?;
+        let daa1_solver = solver(Scheme::Nsfd, paper::TIME_STEP_S, 1e-3);
+        let hist = simulate(&sys, &daa1_solver, &[])?;
         // Appendix C's two-step approach with Greenspon's added mass, as printed there.
         let ts = two_step(&water, &wave, &plate, 6, AddedMassModel::Greenspon, 20_000)
             .expect("an exponential wave");
+        // The same loads through `solver.approach`, as simulate answers them.
+        two_step_path::checks(
+            &mut checks,
+            "fig9",
+            &water,
+            &plate,
+            &two_step_path::Load {
+                id: format!("p0_{p}_mpa"),
+                label: format!("P0 = {p} MPa"),
+                wave,
+                closed_form: &ts,
+                daa1_peak_m: hist.peak_deflection().0,
+            },
+            &daa1_solver,
+            paper::TIME_STEP_S,
+        )?;
         let i0 = p * 1e6 * tau_s;
         let (wd, wt) = (hist.peak_deflection().0 / h, ts.peak_deflection_m / h);
         let (ud, ut) = (hist.peak_strain_energy, ts.peak_strain_energy_j);

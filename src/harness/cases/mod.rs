@@ -15,3 +15,4 @@ pub mod stresses;
 pub mod table3;
 pub mod table4;
 pub mod timing;
+pub mod two_step_path;

@@ -4,6 +4,7 @@
 //! τ/T0 with T0 = 1/(4 f0). The loads are the printed P0 and τ of Table 4 (the paper's runs), so
 //! this case does not depend on the unprinted similitude constants.
 
+use super::two_step_path;
 use crate::harness::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
 use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
@@ -143,12 +144,29 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         };
         let psi = water.fsi_parameter(tau, ms);
         let sys = ModalSystem::plate(water, wave, &plate, 6, AddedMassModel::PAPER_IMPROVED);
-        let h = simulate(&sys, &solver(Scheme::Nsfd, TIME_STEP_S, DURATION_S), &[])?;
+        let daa1_solver = solver(Scheme::Nsfd, TIME_STEP_S, DURATION_S);
+        let h = simulate(&sys, &daa1_solver, &[])?;
         let w_taylor = 2.0 * p0 * tau / rc;
         let w_daa1 = h.peak_deflection().0 / w_taylor;
         // Appendix C's two-step approach with Greenspon's added mass, as printed there.
         let ts = two_step(&water, &wave, &plate, 6, AddedMassModel::Greenspon, 20_000)
             .expect("an exponential wave");
+        // The same loads through `solver.approach`, as simulate answers them.
+        two_step_path::checks(
+            &mut checks,
+            "table4",
+            &water,
+            &plate,
+            &two_step_path::Load {
+                id: format!("case_{case}"),
+                label: format!("case {case}"),
+                wave,
+                closed_form: &ts,
+                daa1_peak_m: h.peak_deflection().0,
+            },
+            &daa1_solver,
+            TIME_STEP_S,
+        )?;
         let w_two = ts.peak_deflection_m / w_taylor;
         let ratio = tau / t0;
         daa1_pts.push((ratio, w_daa1));
