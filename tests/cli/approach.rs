@@ -238,3 +238,37 @@ fn the_readme_two_step_row_is_the_panels_run() {
     );
     assert!(readme.contains(&row), "README should have: {row}");
 }
+
+/// The two-step carries structural damping and `--stresses` as DAA1 does: on Table 4 case 1,
+/// damping lowers the peak, and the stress output judges the plate from t = 0.
+#[test]
+fn two_step_carries_damping_and_stresses() {
+    let dir = tempfile::tempdir().unwrap();
+    let (undamped, _) = simulate(&scenario(dir.path(), "1", "two_step", ""));
+    let damped_path = scenario(dir.path(), "1", "two_step", "");
+    let text = std::fs::read_to_string(&damped_path)
+        .unwrap()
+        .replace("modes = 12", "modes = 12\ndamping_ratio = 0.05");
+    std::fs::write(&damped_path, text).unwrap();
+    let (damped, _) = simulate(&damped_path);
+    assert!(
+        damped.parse::<f64>().unwrap() < undamped.parse::<f64>().unwrap(),
+        "damped {damped} m against undamped {undamped} m"
+    );
+    let p = scenario(dir.path(), "1", "two_step", "");
+    let out = bin()
+        .arg("simulate")
+        .arg(&p)
+        .arg("--stresses")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let csv = String::from_utf8(out.stdout).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.contains("failure_index") || header.contains("sigma_1_pa"),
+        "{header}"
+    );
+    assert!(err.contains("answered by the two-step approach"), "{err}");
+}
