@@ -34,11 +34,15 @@ ply_thickness = 0.288e-3
 angles_deg = [45, 0, 0, 0, -45, 0, 0, 0, 90, 90, 90, 90, 0, 0, 0, -45, 0, 0, 0, 45]
 "#;
 
-/// Table 4, columns P0 \[MPa\] and τ \[ms\], with τ/T0 for the paper's T0 = 86 µs (Sec. 3.3).
-const CASES: [(&str, f64, f64, f64); 3] = [
+/// Table 4, columns P0 \[MPa\] and τ \[ms\] of its six cases, with τ/T0 for the paper's
+/// T0 = 86 µs (Sec. 3.3).
+const CASES: [(&str, f64, f64, f64); 6] = [
     ("1", 2.3, 0.024, 0.279),
     ("2", 1.939, 0.051, 0.593),
+    ("3", 1.632, 0.192, 2.23),
     ("4", 1.55, 0.450, 5.24),
+    ("5", 1.514, 0.901, 10.5),
+    ("6", 1.5, 1.300, 15.1),
 ];
 
 const TIME_STEP_S: f64 = 1e-7;
@@ -107,7 +111,7 @@ fn closed_form_peak_m(dir: &Path, p0_pa: f64, tau_s: f64) -> f64 {
 
 /// The done-when of the two-step: `approach = "two_step"` gives the peak of (C1)–(C2)
 /// evaluated independently from the wet frequencies `modes` prints, within 0.3 % (the
-/// summary prints 4 digits: ±0.05 % at these values; the frequencies 10), for Table 4's loads;
+/// summary prints 4 digits: ±0.05 % at these values; the frequencies 10), for Table 4's six loads;
 /// the summary names the model and τc.
 #[test]
 fn two_step_is_c1_c2_from_the_wet_frequencies_modes_prints() {
@@ -127,7 +131,8 @@ fn two_step_is_c1_c2_from_the_wet_frequencies_modes_prints() {
 }
 
 /// `by_region` answers with the two-step at τ/T0 = 0.279, DAA1 at 5.24, and the larger of the
-/// two at 0.593, with the spread said; the same peaks as each approach run alone.
+/// two at 0.593 (and DAA1 at the other cases' 2.23 to 15.1), with the spread said; the same
+/// peaks as each approach run alone.
 #[test]
 fn by_region_answers_with_the_model_of_the_region() {
     let dir = tempfile::tempdir().unwrap();
