@@ -25,6 +25,11 @@ use crate::model::membrane::{InplaneEdges, MembraneError, VonKarman};
 use crate::model::plate::{Mode, Plate, odd_modes};
 use nalgebra::DMatrix;
 
+mod finite;
+mod spec;
+pub use finite::NonFinite;
+pub use spec::{StructureRef, SystemSpec};
+
 /// The spring-supported rigid plate of Sec. 2.1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidPlate {
@@ -44,101 +49,6 @@ pub enum Structure {
         modes_per_direction: u32,
         added_mass: AddedMassModel,
     },
-}
-
-/// A structure as a system is built from it: the rigid plate, or a plate with its modes and
-/// added mass (borrowed: a `sweep` builds every point's system from one plate).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum StructureRef<'a> {
-    Rigid(&'a RigidPlate),
-    Plate {
-        plate: &'a Plate,
-        modes_per_direction: u32,
-        added_mass: AddedMassModel,
-    },
-}
-
-impl<'a> From<&'a Structure> for StructureRef<'a> {
-    fn from(s: &'a Structure) -> StructureRef<'a> {
-        match s {
-            Structure::Rigid(r) => StructureRef::Rigid(r),
-            Structure::Plate {
-                plate,
-                modes_per_direction,
-                added_mass,
-            } => StructureRef::Plate {
-                plate,
-                modes_per_direction: *modes_per_direction,
-                added_mass: *added_mass,
-            },
-        }
-    }
-}
-
-/// Everything a run's modal system is built from but its load: the one builder of the system
-/// of a scenario, for `simulate` and for every point of `sweep` ([`SystemSpec::build`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SystemSpec<'a> {
-    pub fluid: Fluid,
-    pub structure: StructureRef<'a>,
-    /// Set in an infinite rigid baffle ([`ModalSystem::baffled`]).
-    pub baffle: bool,
-    /// The von Kármán membrane with these in-plane edges ([`ModalSystem::with_membrane`]).
-    pub large_deflection: Option<InplaneEdges>,
-}
-
-impl SystemSpec<'_> {
-    /// The system under `wave`; `exact` is the plate's exact added-mass matrix when it is
-    /// already computed (a `sweep` computes it once for all its points; `None`: computed here
-    /// when the added-mass model needs it).
-    pub fn build(
-        &self,
-        wave: IncidentWave,
-        exact: Option<&ModalAddedMass>,
-    ) -> Result<ModalSystem, MembraneError> {
-        let system = match (self.structure, exact) {
-            (StructureRef::Rigid(r), _) => ModalSystem::rigid(self.fluid, wave, r),
-            (
-                StructureRef::Plate {
-                    plate, added_mass, ..
-                },
-                Some(exact),
-            ) => {
-                ModalSystem::plate_with_exact_added_mass(self.fluid, wave, plate, added_mass, exact)
-            }
-            (
-                StructureRef::Plate {
-                    plate,
-                    modes_per_direction,
-                    added_mass,
-                },
-                None,
-            ) => ModalSystem::plate(self.fluid, wave, plate, modes_per_direction, added_mass),
-        };
-        let system = if self.baffle {
-            system.baffled()
-        } else {
-            system
-        };
-        match (self.large_deflection, self.structure) {
-            (Some(edges), StructureRef::Plate { plate, .. }) => system.with_membrane(plate, edges),
-            _ => Ok(system),
-        }
-    }
-}
-
-/// A coefficient of the system that is not a finite number in its physical range: the inputs
-/// are outside what double precision can represent for this model.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error(
-    "{quantity} of mode {mode} is {value}, not a finite number: the inputs are outside what double precision can represent for this model ({inputs})"
-)]
-pub struct NonFinite {
-    pub quantity: &'static str,
-    pub mode: String,
-    pub value: f64,
-    /// The inputs the quantity is computed from.
-    pub inputs: &'static str,
 }
 
 /// Coefficients of one mode of the coupled system.
@@ -469,79 +379,6 @@ impl ModalSystem {
             Some(m) => format!("({},{})", m.m, m.n),
             None => "(rigid)".into(),
         }
-    }
-
-    /// Every coefficient finite and in its physical range (ω² ≥ 0, Df ≥ 0, ms > 0): extreme but
-    /// finite inputs can overflow or underflow them.
-    pub fn check_finite(&self) -> Result<(), NonFinite> {
-        let ms = self.areal_mass_kg_per_m2;
-        if !(ms.is_finite() && ms > 0.0) {
-            return Err(NonFinite {
-                quantity: "the areal mass ms",
-                mode: "(all)".into(),
-                value: ms,
-                inputs: "structure.density × thickness, or structure.areal_mass",
-            });
-        }
-        let p0 = self.wave.peak_pressure_pa();
-        let s = self.wave.exponent_per_s();
-        if !(p0.is_finite() && s.is_finite()) {
-            return Err(NonFinite {
-                quantity: "the incident wave's peak pressure or decay rate",
-                mode: "(all)".into(),
-                value: if p0.is_finite() { s } else { p0 },
-                inputs: "[load]",
-            });
-        }
-        if let Some(d) = &self.fluid_coupling
-            && let Some(bad) = d.iter().find(|x| !x.is_finite())
-        {
-            return Err(NonFinite {
-                quantity: "the fluid coupling ρw·cw·𝓜⁻¹",
-                mode: "(all)".into(),
-                value: *bad,
-                inputs: "the plate's dimensions and modes (the exact added-mass matrix)",
-            });
-        }
-        for (k, m) in self.modes.iter().enumerate() {
-            let checks: [(&'static str, f64, &'static str, bool); 4] = [
-                (
-                    "ω² (the squared natural frequency)",
-                    m.omega_sq_per_s2,
-                    "structure lengths, thickness, moduli and density",
-                    m.omega_sq_per_s2 >= 0.0,
-                ),
-                (
-                    "Df = ρw·cw/Mf",
-                    m.decay_rate_per_s,
-                    "[fluid] and the added mass (structure lengths, structure.added_mass)",
-                    m.decay_rate_per_s >= 0.0,
-                ),
-                (
-                    "the load coefficient",
-                    m.load_coefficient,
-                    "the mode numbers",
-                    true,
-                ),
-                (
-                    "the strain energy coefficient",
-                    m.strain_energy_per_w2,
-                    "structure lengths, thickness and moduli",
-                    true,
-                ),
-            ];
-            for (quantity, value, inputs, in_range) in checks {
-                if !value.is_finite() || !in_range {
-                    return Err(NonFinite {
-                        quantity,
-                        mode: self.mode_label(k),
-                        value,
-                        inputs,
-                    });
-                }
-            }
-        }
-        Ok(())
     }
 
     /// The fundamental ω \[rad/s\] (first mode).

@@ -33,6 +33,10 @@
 
 mod ranges;
 mod sections;
+mod setup_work;
+mod sweep_inputs;
+mod warnings;
+pub use setup_work::{MAX_SETUP_BYTES, MAX_SETUP_WORK, SetupFor};
 
 pub use ranges::*;
 
@@ -240,89 +244,6 @@ impl Scenario {
         }
     }
 
-    /// Warnings about a valid scenario that the user should read: sizes inside the accepted
-    /// range but implausible for the model (a length typed in mm), and the plate's
-    /// bending–twisting coupling, which the Navier solution neglects.
-    pub fn warnings(&self) -> Vec<String> {
-        let mut w = self.implausible_sizes();
-        if let Some(Structure::Plate { plate, .. }) = &self.structure {
-            let s = plate.section();
-            for (name, ratio) in [
-                ("|D16|/D11", (s.d16_n_m / s.d11_n_m).abs()),
-                ("|D26|/D22", (s.d26_n_m / s.d22_n_m).abs()),
-            ] {
-                if ratio > BENDING_TWISTING_WARNING {
-                    w.push(format!(
-                        "{}: {name} = {ratio:.3} exceeds {BENDING_TWISTING_WARNING}: the Navier solution (Sec. 2.2) neglects this bending–twisting coupling, so frequencies and deflections carry an error of that order",
-                        self.file.display()
-                    ));
-                }
-            }
-        }
-        for field in &self.unused_by_retarded {
-            w.push(format!(
-                "{}: {field} is not used with fluid.model = \"retarded\": the exact acoustics {}",
-                self.file.display(),
-                if *field == "solver.scheme" {
-                    "has its own integrator (Newmark's average acceleration with a trapezoidal convolution)"
-                } else {
-                    "carries the water's inertia itself"
-                }
-            ));
-        }
-        if let (FluidModel::Retarded, Some(Structure::Plate { added_mass, .. }), false) =
-            (self.fluid_model, &self.structure, self.added_mass_missing)
-        {
-            w.push(format!(
-                "{}: structure.added_mass ({}) is not used with fluid.model = \"retarded\": the exact acoustics carries the water's inertia itself",
-                self.file.display(),
-                added_mass.label()
-            ));
-        }
-        w
-    }
-
-    /// The sizes that pass their ranges but not [`PLAUSIBLE_SIDE_M`], [`PLAUSIBLE_THICKNESS_M`]
-    /// or [`PLAUSIBLE_SLENDERNESS`], each warning naming the field, its value in metres and the
-    /// unit the file is read in: `length_x = 500.0` meant as mm is a 500 m plate.
-    fn implausible_sizes(&self) -> Vec<String> {
-        let file = self.file.display();
-        let mut w = Vec::new();
-        let sides = match &self.structure {
-            Some(Structure::Plate { plate, .. }) => Some((plate.length_x_m, plate.length_y_m)),
-            _ => self.rigid_size_m,
-        };
-        if let Some((a, b)) = sides {
-            for (field, v) in [("structure.length_x", a), ("structure.length_y", b)] {
-                if v > PLAUSIBLE_SIDE_M {
-                    w.push(format!(
-                        "{file}: {field} = {} m is a side longer than {PLAUSIBLE_SIDE_M} m, beyond any panel this plate model describes; lengths are read in metres (SI), so a value meant in millimetres is 1000 times too large",
-                        crate::numfmt::sig(v, 4)
-                    ));
-                }
-            }
-        }
-        if let Some(Structure::Plate { plate, .. }) = &self.structure {
-            let h = plate.thickness_m();
-            if h > PLAUSIBLE_THICKNESS_M {
-                w.push(format!(
-                    "{file}: structure.material thickness = {} m is thicker than {PLAUSIBLE_THICKNESS_M} m; lengths are read in metres (SI), so a value meant in millimetres is 1000 times too large",
-                    crate::numfmt::sig(h, 4)
-                ));
-            }
-            let slender = plate.length_x_m.max(plate.length_y_m) / h;
-            if slender > PLAUSIBLE_SLENDERNESS {
-                w.push(format!(
-                    "{file}: the longer side over the thickness is a/h = {} (side {} m, thickness {} m), above {PLAUSIBLE_SLENDERNESS}: a membrane more than a plate, and a sign of mixed units (lengths are read in metres, SI)",
-                    crate::numfmt::sig(slender, 4),
-                    crate::numfmt::sig(plate.length_x_m.max(plate.length_y_m), 4),
-                    crate::numfmt::sig(h, 4)
-                ));
-            }
-        }
-        w
-    }
-
     fn missing(&self, section: &str, purpose: &str) -> InputError {
         InputError::Malformed {
             file: self.file.clone(),
@@ -346,77 +267,6 @@ impl Scenario {
             }),
             None => Err(self.missing("structure", "`modes`")),
         }
-    }
-
-    /// Refuse a set-up phase that would run for minutes before the first result: the exact
-    /// added mass ([`crate::model::fluid::rayleigh::work_estimate`]), the wet eigenproblem of
-    /// `modes --coupled` and the dense exponential of a coupled run, estimated from the mode
-    /// count before any of it starts, the estimate in the message.
-    pub fn check_setup_work(&self, purpose: SetupFor) -> Result<(), InputError> {
-        use crate::model::fluid::added_mass::AddedMassModel;
-        let Some(Structure::Plate {
-            plate,
-            modes_per_direction,
-            added_mass,
-        }) = &self.structure
-        else {
-            return Ok(());
-        };
-        let modes = crate::model::plate::basis::odd_modes(*modes_per_direction);
-        let n = modes.len() as f64;
-        let states = if plate.rotary_inertia { 3.0 * n } else { n };
-        let exact = matches!(
-            added_mass,
-            AddedMassModel::Rayleigh | AddedMassModel::RayleighCoupled
-        );
-        let (work, what) = match purpose {
-            SetupFor::Modes => (
-                crate::model::fluid::rayleigh::work_estimate(&modes, false),
-                "the exact uncoupled added mass of every mode",
-            ),
-            SetupFor::ModesCoupled => (
-                crate::model::fluid::rayleigh::work_estimate(&modes, true) + 30.0 * states.powi(3),
-                "the full exact added-mass matrix and the wet eigenproblem",
-            ),
-            SetupFor::Run if *added_mass == AddedMassModel::RayleighCoupled => (
-                crate::model::fluid::rayleigh::work_estimate(&modes, true)
-                    + 30.0 * (if plate.rotary_inertia { 7.0 } else { 3.0 } * n).powi(3),
-                "the full exact added-mass matrix and the coupled system's matrix exponential",
-            ),
-            SetupFor::Run if exact => (
-                crate::model::fluid::rayleigh::work_estimate(&modes, true),
-                "the exact added-mass matrix",
-            ),
-            SetupFor::Run => return Ok(()),
-        };
-        let too_many = |expected: String| InputError::Field {
-            file: self.file.clone(),
-            field: "structure.modes".into(),
-            value: modes_per_direction.to_string(),
-            expected,
-        };
-        let bytes = crate::model::fluid::rayleigh::memory_estimate_bytes(
-            &modes,
-            purpose != SetupFor::Modes,
-        );
-        if bytes > MAX_SETUP_BYTES {
-            return Err(too_many(format!(
-                "fewer modes: the exact added mass of {} modes needs a grid of {bytes:.1e} bytes, more than the limit of {MAX_SETUP_BYTES:.0e}; lower structure.modes",
-                modes.len()
-            )));
-        }
-        if work > MAX_SETUP_WORK {
-            return Err(too_many(format!(
-                "fewer modes: {what} for {} modes would take about {work:.1e} multiply–adds before the first result, more than the limit of {MAX_SETUP_WORK:.0e} (about a minute and a half); lower structure.modes{}",
-                modes.len(),
-                if exact && purpose == SetupFor::Run {
-                    ", or use added_mass = \"greenspon\" or \"improved\" (closed forms)"
-                } else {
-                    ""
-                }
-            )));
-        }
-        Ok(())
     }
 
     /// What a DAA1 run (`simulate`, each point of `sweep`) needs: a load, the structure with
@@ -592,87 +442,6 @@ impl Scenario {
             },
         })
     }
-
-    pub fn sweep_inputs(
-        &self,
-    ) -> Result<(crate::sweep::SweepInputs<'_>, crate::sweep::SweepGrid), InputError> {
-        if self.fluid_model == FluidModel::Retarded {
-            // A sweep point must be exactly `simulate` of that point: refuse rather than run
-            // DAA1 in place of the exact acoustics the file names.
-            return Err(InputError::Field {
-                file: self.file.clone(),
-                field: "fluid.model".into(),
-                value: "retarded".into(),
-                expected: "\"daa1\": `sweep` runs the DAA1 model at every point; the exact acoustics (\"retarded\") is for `simulate` of one point".into(),
-            });
-        }
-        let (_, structure, solver) = self.simulation()?;
-        let grid = self.sweep.ok_or_else(|| InputError::Malformed {
-            file: self.file.clone(),
-            message: "`sweep` needs a [sweep] section: charge_mass = { from, to, points, spacing } [kg] and standoff = { … } [m]".into(),
-        })?;
-        if self.tnt.is_none() {
-            return Err(InputError::Field {
-                file: self.file.clone(),
-                field: "load.kind".into(),
-                value: match self.load {
-                    Some(IncidentWave::Exponential { .. }) => "exponential".into(),
-                    Some(IncidentWave::Step { .. }) => "step".into(),
-                    None => "(none)".into(),
-                },
-                expected: "\"tnt\": `sweep` varies its charge_mass and standoff".into(),
-            });
-        }
-        let Structure::Plate {
-            plate,
-            modes_per_direction,
-            added_mass,
-        } = structure
-        else {
-            return Err(InputError::Field {
-                file: self.file.clone(),
-                field: "structure.kind".into(),
-                value: "rigid".into(),
-                expected: "\"plate\": `sweep` maps w_max/h".into(),
-            });
-        };
-        // `sweep::run` chooses its own stepping (`sweep::with_fastest_stepping`): a sweep
-        // writes no time series.
-        Ok((
-            crate::sweep::SweepInputs {
-                fluid: self.fluid,
-                plate,
-                modes_per_direction: *modes_per_direction,
-                added_mass: *added_mass,
-                solver,
-                constants: crate::model::load::similitude::SimilitudeConstants::REID_1996,
-                baffle: self.baffle,
-                large_deflection: self.large_deflection,
-                stresses: self.stress_verdict().filter(|v| v.judges()),
-                approach: self.approach,
-            },
-            grid,
-        ))
-    }
-}
-
-/// Most multiply–adds of a set-up phase before the first result (about 10⁹ a second on one
-/// core here: a minute and a half).
-pub const MAX_SETUP_WORK: f64 = 1e11;
-
-/// Most memory \[bytes\] the exact added mass's grid may take (a quarter of this 24 GiB
-/// machine's memory, so a typing slip in `modes` cannot exhaust it).
-pub const MAX_SETUP_BYTES: f64 = 4e9;
-
-/// Which set-up [`Scenario::check_setup_work`] estimates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SetupFor {
-    /// `modes`: closed forms and the exact uncoupled added mass.
-    Modes,
-    /// `modes --coupled`.
-    ModesCoupled,
-    /// `simulate` and `sweep`: the modal system.
-    Run,
 }
 
 #[cfg(test)]

@@ -30,6 +30,24 @@ pub enum Scheme {
 }
 
 impl Scheme {
+    /// The order p of the scheme's error in the peak, ε ∝ Δt^p: NSFD's lagged total pressure
+    /// makes it first order (measured 0.99 over 1e-5 → 1e-6 s on the steel plate of
+    /// [`crate::simulate::accuracy`], `estimate_error_falls_with_the_schemes_order`), RK4
+    /// fourth; the exact propagator has no error from the step (infinite order).
+    pub fn peak_error_order(self) -> f64 {
+        match self {
+            Scheme::Nsfd => 1.0,
+            Scheme::Rk4 => 4.0,
+            Scheme::Exact => f64::INFINITY,
+        }
+    }
+
+    /// Whether its peak carries an error from the step (NSFD, RK4), which `solver.tolerance`
+    /// bounds; the exact propagator's does not.
+    pub fn has_step_error(self) -> bool {
+        self != Scheme::Exact
+    }
+
     pub fn name(&self) -> &'static str {
         match self {
             Scheme::Nsfd => "nsfd",

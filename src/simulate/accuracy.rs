@@ -72,7 +72,7 @@ impl Accuracy {
     /// The summary line of a run: what the estimate compared and what it found.
     pub fn summary_line(&self, tolerance: f64) -> String {
         match self.scheme {
-            Scheme::Exact => format!(
+            scheme if !scheme.has_step_error() => format!(
                 "accuracy: the exact propagator has no error from the scheme on the Δt grid (solver.tolerance = {} is for nsfd and rk4)",
                 crate::numfmt::sig(tolerance, 3)
             ),
@@ -170,17 +170,6 @@ impl std::fmt::Display for Inaccurate {
     }
 }
 
-/// The order p of a scheme's error in the peak, ε ∝ Δt^p: NSFD's lagged total pressure makes
-/// it first order (measured 0.99 over 1e-5 → 1e-6 s on the steel plate of the module doc,
-/// `estimate_error_falls_with_the_schemes_order`), RK4 fourth.
-fn order(scheme: Scheme) -> f64 {
-    match scheme {
-        Scheme::Nsfd => 1.0,
-        Scheme::Rk4 => 4.0,
-        Scheme::Exact => f64::INFINITY,
-    }
-}
-
 /// The accuracy estimate of `solver` on `system` (module doc): the scheme and the exact
 /// propagator over the run's steps, their peaks on the Δt grid. The exact scheme is its own
 /// reference (error 0, nothing is run).
@@ -207,10 +196,10 @@ pub fn estimate(
         Ok(run(system, &quiet, &[], control, |_, _, _| Ok(()))?.peak_abs_deflection_m)
     };
     let exact_peak_m = peak(Scheme::Exact)?;
-    let scheme_peak_m = if solver.scheme == Scheme::Exact {
-        exact_peak_m
-    } else {
+    let scheme_peak_m = if solver.scheme.has_step_error() {
         peak(solver.scheme)?
+    } else {
+        exact_peak_m
     };
     Ok(Accuracy {
         scheme: solver.scheme,
@@ -229,7 +218,7 @@ pub fn require(
     solver: &Solver,
     cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<Accuracy, SimulationError> {
-    if solver.scheme == Scheme::Exact {
+    if !solver.scheme.has_step_error() {
         return Ok(Accuracy {
             scheme: Scheme::Exact,
             time_step_s: solver.time_step_s,
@@ -318,7 +307,7 @@ pub fn largest_accurate_step(
     cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<StepAdvice, SimulationError> {
     let tolerance = solver.tolerance;
-    let p = order(solver.scheme);
+    let p = solver.scheme.peak_error_order();
     let mut spent = 0.0;
     // The estimate at `dt`, or None when its work would pass the search's limit. An unstable
     // step counts as refused.

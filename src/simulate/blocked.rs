@@ -13,7 +13,6 @@ use super::output_interval::TurnWatch;
 use super::record::Recorder;
 use super::{RunSummary, Sample, SimulationError, Solver};
 use crate::model::daa1::ModalSystem;
-use crate::schemes::Scheme;
 use crate::schemes::blocked::{A, BlockLoad, Blocked, ENERGY, OUTPUT_TERMS, P, V, W};
 use crate::schemes::exact::Exact;
 use std::sync::Arc;
@@ -96,7 +95,7 @@ where
     let steps = rec.summary.steps;
     let dt = solver.time_step_s;
     let every = solver.output_every.max(1);
-    let nsfd = solver.scheme == Scheme::Nsfd;
+    let nsfd = first.reads_incident_rate();
     let block = super::POLL_EVERY_STEPS;
     let mut n0 = 0u64;
     while n0 < steps {

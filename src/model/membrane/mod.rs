@@ -42,7 +42,7 @@
 
 use crate::model::plate::basis::{Basis, Mode};
 use crate::model::plate::laminate::MembraneStiffness;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// The largest slope |∇w| \[rad\] within which this model's results are reported as valid:
@@ -201,56 +201,6 @@ fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
         }
     }
     c
-}
-
-/// The membrane's synthesis from the Airy coefficients F (even p × even q) at a set of points
-/// (x_i) × (y_j): Nx = [cos]ₓ·F·[−q² cos]_y, Ny = [−p² cos]ₓ·F·[cos]_y,
-/// Nxy = [−p sin]ₓ·F·[q sin]_y (wavenumbers pπ/a, qπ/b), plus the uniform (Nx0, Ny0).
-#[derive(Debug, Clone)]
-pub struct ForceTables {
-    cos_px: DMatrix<f64>,
-    cos_px_p2: DMatrix<f64>,
-    sin_px_p: DMatrix<f64>,
-    cos_qy: DMatrix<f64>,
-    cos_qy_q2: DMatrix<f64>,
-    sin_qy_q: DMatrix<f64>,
-}
-
-impl ForceTables {
-    /// The tables of a plate a × b whose modes reach (m_max, n_max), at `xs` × `ys` \[m\].
-    fn new((a, b): (f64, f64), (m_max, n_max): (usize, usize), xs: &[f64], ys: &[f64]) -> Self {
-        let px: Vec<f64> = (0..=m_max).map(|p| (2 * p) as f64 * PI / a).collect();
-        let qy: Vec<f64> = (0..=n_max).map(|q| (2 * q) as f64 * PI / b).collect();
-        // (points × wavenumbers) for x, (wavenumbers × points) for y.
-        let x_table = |f: fn(f64) -> f64, factor: &dyn Fn(f64) -> f64| {
-            DMatrix::from_fn(xs.len(), px.len(), |i, r| factor(px[r]) * f(px[r] * xs[i]))
-        };
-        let y_table = |f: fn(f64) -> f64, factor: &dyn Fn(f64) -> f64| {
-            DMatrix::from_fn(qy.len(), ys.len(), |s, j| factor(qy[s]) * f(qy[s] * ys[j]))
-        };
-        ForceTables {
-            cos_px: x_table(f64::cos, &|_| 1.0),
-            cos_px_p2: x_table(f64::cos, &|p| -p * p),
-            sin_px_p: x_table(f64::sin, &|p| -p),
-            cos_qy: y_table(f64::cos, &|_| 1.0),
-            cos_qy_q2: y_table(f64::cos, &|q| -q * q),
-            sin_qy_q: y_table(f64::sin, &|q| q),
-        }
-    }
-
-    fn forces(&self, f: &DMatrix<f64>, (nx0, ny0): (f64, f64)) -> MembraneForces {
-        let mut nx = product(&self.cos_px, &product(f, &self.cos_qy_q2));
-        let mut ny = product(&self.cos_px_p2, &product(f, &self.cos_qy));
-        let nxy = product(&self.sin_px_p, &product(f, &self.sin_qy_q));
-        nx.add_scalar_mut(nx0);
-        ny.add_scalar_mut(ny0);
-        MembraneForces {
-            nx_n_per_m: nx,
-            ny_n_per_m: ny,
-            nxy_n_per_m: nxy,
-            uniform_n_per_m: (nx0, ny0),
-        }
-    }
 }
 
 /// The K + 1 points i·L/K of a grid of K intervals over a length L.
@@ -482,27 +432,6 @@ impl VonKarman {
         (f, uniform)
     }
 
-    /// The synthesis tables of the membrane forces at the points `xs` × `ys` \[m\] (any points
-    /// of the plate, not only the grid's), for [`VonKarman::forces_at`].
-    pub fn force_tables(&self, xs_m: &[f64], ys_m: &[f64]) -> ForceTables {
-        let m_max = self.mx.last().copied().unwrap_or(1) as usize;
-        let n_max = self.ny.last().copied().unwrap_or(1) as usize;
-        ForceTables::new(
-            (self.length_x_m, self.length_y_m),
-            (m_max, n_max),
-            xs_m,
-            ys_m,
-        )
-    }
-
-    /// The membrane forces of the displacement `w_m` at the points of `tables`, (x × y)
-    /// matrices: the same Airy series as on the grid, summed at those points.
-    pub fn forces_at(&self, tables: &ForceTables, w_m: &[f64]) -> MembraneForces {
-        let c = self.curvatures(w_m);
-        let (f, uniform) = self.airy(&c, &c, w_m, w_m);
-        tables.forces(&f, uniform)
-    }
-
     /// −(4/ab) ∫∫ (Nx w,xx + 2Nxy w,xy + Ny w,yy) ψ_k dA for every mode k \[Pa\].
     fn projected(&self, n: &MembraneForces, c: &Curvatures) -> Vec<f64> {
         let mut g = n.nx_n_per_m.component_mul(&c.xx);
@@ -552,219 +481,13 @@ impl VonKarman {
         let n = self.membrane_of(&c, &c, w_m, w_m);
         self.projected(&n, &c)
     }
-
-    /// ∂g/∂W \[Pa/m\]: column l is 2·G(N(w, e_l), w) + G(N(w, w), e_l).
-    pub fn tangent_pa_per_m(&self, w_m: &[f64]) -> DMatrix<f64> {
-        let count = self.modes.len();
-        let c = self.curvatures(w_m);
-        let n = self.membrane_of(&c, &c, w_m, w_m);
-        let mut t = DMatrix::zeros(count, count);
-        let mut e = vec![0.0; count];
-        for l in 0..count {
-            e[l] = 1.0;
-            t.set_column(l, &DVector::from_vec(self.tangent_applied(&c, &n, w_m, &e)));
-            e[l] = 0.0;
-        }
-        t
-    }
-
-    /// ∂g/∂W·v \[Pa\]: the tangent applied to one vector (2·G(N(w, v), w) + G(N(w, w), v)),
-    /// at the cost of about two force evaluations.
-    pub fn tangent_times(&self, w_m: &[f64], v: &[f64]) -> Vec<f64> {
-        let c = self.curvatures(w_m);
-        let n = self.membrane_of(&c, &c, w_m, w_m);
-        self.tangent_applied(&c, &n, w_m, v)
-    }
-
-    /// 2·G(N(w, v), w) + G(N(w, w), v), given w's curvatures `c` and membrane `n`.
-    fn tangent_applied(
-        &self,
-        c: &Curvatures,
-        n: &MembraneForces,
-        w_m: &[f64],
-        v: &[f64],
-    ) -> Vec<f64> {
-        let cv = self.curvatures(v);
-        let mixed = self.membrane_of(c, &cv, w_m, v);
-        let first = self.projected(&mixed, c);
-        let second = self.projected(n, &cv);
-        first
-            .iter()
-            .zip(&second)
-            .map(|(a, b)| 2.0 * a + b)
-            .collect()
-    }
-
-    /// For each mode, the largest slope of its shape sin(αx) sin(βy) anywhere, max(α, β)
-    /// \[rad/m\]: |∇φ|² = α² cos²(αx) sin²(βy) + β² sin²(αx) cos²(βy) ≤ max(α², β²). So
-    /// Σ |W_k| max(α_k, β_k) bounds [`VonKarman::largest_slope_rad`] from above at the cost of
-    /// one product a mode.
-    pub fn slope_bounds_per_m(&self) -> Vec<f64> {
-        self.modes
-            .iter()
-            .map(|k| self.alpha(k.m).max(self.beta(k.n)))
-            .collect()
-    }
-
-    /// The largest slope |∇w| = √(w,x² + w,y²) over the grid \[rad\] of the displacement
-    /// `w_m` (the rotation of the moderate-rotation bound [`MODERATE_ROTATION_LIMIT_RAD`]).
-    pub fn largest_slope_rad(&self, w_m: &[f64]) -> f64 {
-        let c = self.amplitude_matrix(w_m);
-        let wx = product(&self.cos_x_a, &product(&c, &self.sin_y));
-        let wy = product(&self.sin_x, &product(&c, &self.cos_y_b));
-        wx.iter()
-            .zip(wy.iter())
-            .fold(0.0f64, |s, (a, b)| s.max(a.hypot(*b)))
-    }
-
-    /// The work of one force evaluation in mode-steps (the unit of
-    /// [`crate::simulate::MAX_MODE_STEPS`]): measured 40 µs at 6 × 6 modes (a 25 × 25 grid) and
-    /// 200 µs at 12 × 12 (49 × 49) against about 1 ns per mode-step of the linear loops, about
-    /// 5 mode-steps per grid point and mode number.
-    pub fn work_mode_steps(&self) -> f64 {
-        5.0 * ((self.kx + 1) * (self.ky + 1) * (self.mx.len() + self.ny.len())) as f64
-    }
-
-    /// U_m = ½ ∫∫ Nᵀ a N dA \[J\], the membrane strain energy of the displacement `w_m`.
-    pub fn membrane_energy_j(&self, w_m: &[f64]) -> f64 {
-        let n = self.membrane_forces(w_m);
-        let c = &self.compliance;
-        let mut sum = 0.0;
-        for i in 0..=self.kx {
-            for j in 0..=self.ky {
-                let (x, y, s) = (
-                    n.nx_n_per_m[(i, j)],
-                    n.ny_n_per_m[(i, j)],
-                    n.nxy_n_per_m[(i, j)],
-                );
-                sum += self.weight_x[i]
-                    * self.weight_y[j]
-                    * (c.a11_m_per_n * x * x
-                        + 2.0 * c.a12_m_per_n * x * y
-                        + c.a22_m_per_n * y * y
-                        + c.a66_m_per_n * s * s);
-            }
-        }
-        0.5 * sum * self.length_x_m * self.length_y_m / (self.kx * self.ky) as f64
-    }
 }
 
-/// A static solution of K_k W_k + g_k(W) = f_k.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StaticSolution {
-    pub w_m: Vec<f64>,
-    /// Newton iterations over all load increments.
-    pub iterations: usize,
-    /// max_k |K_k W_k + g_k − f_k| / max_k |f_k| at the end.
-    pub residual: f64,
-}
-
-/// The static solve did not converge.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error(
-    "the large-deflection static solve did not converge: relative residual {residual:e} after {iterations} Newton iterations"
-)]
-pub struct NotConverged {
-    pub residual: f64,
-    pub iterations: usize,
-}
-
-/// The static large-deflection response to the modal loads `load_pa` (c_k·q for a uniform
-/// pressure q) of the plate with modal stiffnesses `stiffness_n_per_m3` (K_k, Eq. (A1)):
-/// Newton's method on K W + g(W) = f with the exact tangent, the load applied in increments
-/// (each increment starts from the last solution), to a relative residual of 1e-12.
-pub fn static_response(
-    membrane: &VonKarman,
-    stiffness_n_per_m3: &[f64],
-    load_pa: &[f64],
-) -> Result<StaticSolution, NotConverged> {
-    let count = load_pa.len();
-    let zero = vec![0.0; count];
-    static_response_from(membrane, stiffness_n_per_m3, load_pa, (&zero, &zero), 8)
-}
-
-/// [`static_response`] continued from a known solution: `start` = (W, f) with W the solution
-/// under the modal loads f, the load taken from f to `load_pa` in `increments` equal steps (a
-/// load path, e.g. a table of loads in ascending order, each from the last).
-pub fn static_response_from(
-    membrane: &VonKarman,
-    stiffness_n_per_m3: &[f64],
-    load_pa: &[f64],
-    start: (&[f64], &[f64]),
-    increments: usize,
-) -> Result<StaticSolution, NotConverged> {
-    let count = load_pa.len();
-    let scale = load_pa.iter().fold(0.0f64, |s, f| s.max(f.abs()));
-    let (start_w, start_load) = start;
-    let mut w = start_w.to_vec();
-    if scale == 0.0 {
-        return Ok(StaticSolution {
-            w_m: vec![0.0; count],
-            iterations: 0,
-            residual: 0.0,
-        });
-    }
-    let increments = increments.max(1);
-    const TOLERANCE: f64 = 1e-12;
-    const MAX_ITERATIONS: usize = 40;
-    let (mut iterations, mut residual) = (0, f64::INFINITY);
-    let residual_of = |w: &[f64], fraction: f64| -> Vec<f64> {
-        let g = membrane.restoring_pressure_pa(w);
-        (0..count)
-            .map(|k| {
-                let f = start_load[k] + fraction * (load_pa[k] - start_load[k]);
-                stiffness_n_per_m3[k] * w[k] + g[k] - f
-            })
-            .collect()
-    };
-    let norm = |r: &[f64]| r.iter().fold(0.0f64, |s, x| s.max(x.abs())) / scale;
-    for step in 1..=increments {
-        let fraction = step as f64 / increments as f64;
-        let mut r = residual_of(&w, fraction);
-        residual = norm(&r);
-        let mut local = 0;
-        while residual > TOLERANCE {
-            if local == MAX_ITERATIONS {
-                return Err(NotConverged {
-                    residual,
-                    iterations,
-                });
-            }
-            let mut j = membrane.tangent_pa_per_m(&w);
-            for k in 0..count {
-                j[(k, k)] += stiffness_n_per_m3[k];
-            }
-            let Some(lu) = j.lu().solve(&DVector::from_vec(r.clone())) else {
-                return Err(NotConverged {
-                    residual,
-                    iterations,
-                });
-            };
-            // Backtracking on the residual: the cubic stiffening makes a full step overshoot
-            // far from the solution.
-            let mut length = 1.0;
-            loop {
-                let trial: Vec<f64> = (0..count).map(|k| w[k] - length * lu[k]).collect();
-                let rt = residual_of(&trial, fraction);
-                let nt = norm(&rt);
-                if nt < residual || length < 1e-3 {
-                    w = trial;
-                    r = rt;
-                    residual = nt;
-                    break;
-                }
-                length *= 0.5;
-            }
-            local += 1;
-            iterations += 1;
-        }
-    }
-    Ok(StaticSolution {
-        w_m: w,
-        iterations,
-        residual,
-    })
-}
+mod static_response;
+mod tables;
+pub use tables::ForceTables;
+mod tangent;
+pub use static_response::{NotConverged, StaticSolution, static_response, static_response_from};
 
 #[cfg(test)]
 mod tests;

@@ -23,106 +23,12 @@
 
 use crate::model::fluid::Fluid;
 use crate::model::fluid::added_mass::AddedMassModel;
-use crate::model::load::similitude::{SimilitudeConstants, shock_factor};
-use crate::model::plate::{MIN_DECAY_OVER_T0, Plate, SMALL_DEFLECTION_LIMIT};
-use crate::model::stress::field::{StressField, StressPeaks, Verdict};
-use crate::model::two_step::{self, Approach, Region, TWO_STEP_MAX_DECAY_OVER_T0};
-use crate::simulate::{MAX_MODE_STEPS, RunControl, SimulationError, Solver};
+use crate::model::load::similitude::SimilitudeConstants;
+use crate::model::plate::Plate;
+use crate::model::stress::field::{StressField, Verdict};
+use crate::model::two_step::{Approach, Region};
+use crate::simulate::{MAX_MODE_STEPS, SimulationError, Solver};
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// Why a point is outside the model's validity: each bound it fails.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct InvalidReason {
-    /// w_max/h > [`SMALL_DEFLECTION_LIMIT`] (Sec. 5.1), or in large deflection the slope above
-    /// the moderate-rotation bound.
-    pub deflection: bool,
-    /// τ/T0 outside the answering model's region (Sec. 5.2.2, Fig. 10): below
-    /// [`MIN_DECAY_OVER_T0`] for DAA1, at or above [`TWO_STEP_MAX_DECAY_OVER_T0`] for the
-    /// two-step; never in the band, where both run.
-    pub cavitation: bool,
-    /// The standoff is too close for a plane wave over the plate
-    /// ([`crate::model::load::far_field::FarField::near_field`]; Sec. 2).
-    pub near_field: bool,
-    /// The standoff is closer than the similitude bound of Eq. (2)
-    /// ([`crate::model::load::far_field::FarField::outside_similitude`]).
-    pub similitude: bool,
-}
-
-impl InvalidReason {
-    /// The reason from the two validity bounds of the linear model (None: valid).
-    pub fn of(w_max_over_h: f64, tau_over_t0: f64) -> Option<InvalidReason> {
-        InvalidReason::of_bounds(
-            w_max_over_h > SMALL_DEFLECTION_LIMIT,
-            tau_over_t0 < MIN_DECAY_OVER_T0,
-        )
-    }
-
-    /// The reason from whether the deflection bound (w_max/h for the linear model, the slope
-    /// for large deflection) and the cavitation bound fail.
-    pub fn of_bounds(deflection_fails: bool, cavitation_fails: bool) -> Option<InvalidReason> {
-        InvalidReason {
-            deflection: deflection_fails,
-            cavitation: cavitation_fails,
-            ..InvalidReason::default()
-        }
-        .some()
-    }
-
-    /// The reason with the far-field bounds of `far` added.
-    pub fn with_far_field(
-        reason: Option<InvalidReason>,
-        far: &crate::model::load::far_field::FarField,
-    ) -> Option<InvalidReason> {
-        InvalidReason {
-            near_field: far.near_field(),
-            similitude: far.outside_similitude(),
-            ..reason.unwrap_or_default()
-        }
-        .some()
-    }
-
-    /// `Some(self)` when a bound fails.
-    fn some(self) -> Option<InvalidReason> {
-        (self.deflection || self.cavitation || self.near_field || self.similitude).then_some(self)
-    }
-
-    /// The `invalid_reason` cell of `sweep.csv`: the bounds failed, joined by "+", in the order
-    /// deflection ("large_deflection", or "large_rotation" for `large_rotation`), "cavitation",
-    /// "near_field", "similitude_range".
-    pub fn label(self, large_rotation: bool) -> String {
-        [
-            (
-                self.deflection,
-                if large_rotation {
-                    "large_rotation"
-                } else {
-                    "large_deflection"
-                },
-            ),
-            (self.cavitation, "cavitation"),
-            (self.near_field, "near_field"),
-            (self.similitude, "similitude_range"),
-        ]
-        .iter()
-        .filter(|(fails, _)| *fails)
-        .map(|(_, name)| *name)
-        .collect::<Vec<_>>()
-        .join("+")
-    }
-
-    pub fn large_deflection(self) -> bool {
-        self.deflection
-    }
-
-    pub fn cavitation(self) -> bool {
-        self.cavitation
-    }
-
-    /// Either far-field bound (the load is not the model's plane wave of Eq. (2)).
-    pub fn far_field(self) -> bool {
-        self.near_field || self.similitude
-    }
-}
 
 /// How the points of an axis are spaced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -280,7 +186,7 @@ pub fn point(
     standoff_m: f64,
 ) -> Result<SweepPoint, SweepError> {
     let field = stress_field(inputs)?;
-    point_with(inputs, None, field.as_ref(), charge_mass_kg, standoff_m).map_err(|source| {
+    point::point_with(inputs, None, field.as_ref(), charge_mass_kg, standoff_m).map_err(|source| {
         SweepError::Point {
             charge_mass_kg,
             standoff_m,
@@ -412,134 +318,6 @@ fn steps_per_interval(inputs: &SweepInputs, steps: u64) -> u64 {
     if every.is_finite() { every as u64 } else { 1 }.clamp(1, steps)
 }
 
-fn point_with(
-    inputs: &SweepInputs,
-    exact: Option<&crate::model::fluid::rayleigh::ModalAddedMass>,
-    field: Option<&StressField>,
-    charge_mass_kg: f64,
-    standoff_m: f64,
-) -> Result<SweepPoint, SimulationError> {
-    let wave = inputs.constants.wave(charge_mass_kg, standoff_m);
-    let daa1 = inputs.system_spec().build(wave, exact)?;
-    let decay_time_s = wave.decay_time_s();
-    let tau_over_t0 = decay_time_s / inputs.plate.reference_period_t0_s();
-    let region = inputs.approach.region(tau_over_t0);
-    let two_step_system = || -> Result<_, SimulationError> {
-        let stage = two_step::stage_one(&inputs.fluid, &wave, daa1.areal_mass_kg_per_m2)
-            .ok_or(two_step::TwoStepError::NeedsExponentialWave)?;
-        Ok(two_step::free_response(&daa1, &stage)?)
-    };
-    let mut peaks = StressPeaks::default();
-    let (summary, peaks, model_spread) = match region {
-        Region::Daa1 => {
-            let summary = run_point(inputs, &daa1, field, &mut peaks)?;
-            (summary, peaks, None)
-        }
-        Region::TwoStep => {
-            let summary = run_point(inputs, &two_step_system()?, field, &mut peaks)?;
-            (summary, peaks, None)
-        }
-        Region::Band => {
-            // Both run; the larger peak answers (its stresses with it).
-            let mut other = StressPeaks::default();
-            let by_daa1 = run_point(inputs, &daa1, field, &mut peaks)?;
-            let by_two_step = run_point(inputs, &two_step_system()?, field, &mut other)?;
-            let (w_d, w_t) = (
-                by_daa1.peak_abs_deflection_m,
-                by_two_step.peak_abs_deflection_m,
-            );
-            let spread = Some((w_d - w_t).abs() / w_d.max(w_t));
-            if w_t > w_d {
-                (by_two_step, other, spread)
-            } else {
-                (by_daa1, peaks, spread)
-            }
-        }
-    };
-    let system = &daa1;
-    let stress = field.and_then(|field| {
-        let max_judged = peaks.judged?.value;
-        Some(PointStress {
-            max_judged,
-            failure_ratio: field.failure_ratio(max_judged),
-            fails: peaks.fails(),
-        })
-    });
-    let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();
-    // The τ/T0 bound of the model that answered (Sec. 5.2.2).
-    let outside_region = match region {
-        Region::Daa1 => tau_over_t0 < MIN_DECAY_OVER_T0,
-        Region::TwoStep => tau_over_t0 >= TWO_STEP_MAX_DECAY_OVER_T0,
-        Region::Band => false,
-    };
-    let invalid_reason = match summary.peak_slope_rad {
-        Some(slope) => InvalidReason::of_bounds(
-            slope > crate::model::membrane::MODERATE_ROTATION_LIMIT_RAD,
-            outside_region,
-        ),
-        None => InvalidReason::of_bounds(w_max_over_h > SMALL_DEFLECTION_LIMIT, outside_region),
-    };
-    let far = crate::model::load::far_field::FarField::of(
-        &inputs.constants,
-        charge_mass_kg,
-        standoff_m,
-        Some((inputs.plate.length_x_m, inputs.plate.length_y_m)),
-        inputs.fluid.sound_speed_m_per_s,
-    );
-    let invalid_reason = InvalidReason::with_far_field(invalid_reason, &far);
-    Ok(SweepPoint {
-        charge_mass_kg,
-        standoff_m,
-        peak_pressure_pa: wave.peak_pressure_pa(),
-        decay_time_s,
-        shock_factor: shock_factor(charge_mass_kg, standoff_m),
-        psi: inputs
-            .fluid
-            .fsi_parameter(decay_time_s, system.areal_mass_kg_per_m2),
-        w_max_m: summary.peak_abs_deflection_m,
-        t_max_s: summary.peak_time_s,
-        w_max_over_h,
-        tau_over_t0,
-        min_p_total_pa: summary.pressure.min_pa,
-        largest_slope_rad: summary.peak_slope_rad,
-        invalid_reason,
-        stress,
-        answered_by: (inputs.approach != Approach::Daa1).then_some(region),
-        model_spread,
-    })
-}
-
-/// One run of a point's system, its stresses judged into `peaks` where `field` is given.
-fn run_point(
-    inputs: &SweepInputs,
-    system: &crate::model::daa1::ModalSystem,
-    field: Option<&StressField>,
-    peaks: &mut StressPeaks,
-) -> Result<crate::simulate::RunSummary, SimulationError> {
-    // NSFD and RK4 points are refused where the scheme's error in the peak passes
-    // solver.tolerance, as in `simulate` (the exact scheme passes without a run).
-    let (checked, _) = crate::simulate::accuracy::checked_run(
-        system,
-        &inputs.solver,
-        None,
-        Some(crate::files::interrupt::flag()),
-    )?;
-    checked.run(
-        &[],
-        RunControl {
-            cancel: Some(crate::files::interrupt::flag()),
-            states: field.is_some(),
-            ..RunControl::default()
-        },
-        |sample, _, w_m| {
-            if let Some(field) = field {
-                peaks.observe(field, sample.t_s, &field.stresses(w_m));
-            }
-            Ok(())
-        },
-    )
-}
-
 /// Run every point of `grid` on `threads` threads (each point is independent), calling
 /// `progress` with the number of points done. Points come back charge-major: for each charge
 /// mass, every standoff in order.
@@ -598,7 +376,7 @@ pub fn run(
         let result = if crate::files::interrupt::requested() {
             Err(SimulationError::Interrupted { t_s: 0.0 })
         } else {
-            point_with(inputs, exact.as_ref(), field.as_ref(), c, r)
+            point::point_with(inputs, exact.as_ref(), field.as_ref(), c, r)
         }
         .map_err(|source| SweepError::Point {
             charge_mass_kg: c,
@@ -643,154 +421,15 @@ fn point_work_mode_steps(inputs: &SweepInputs) -> f64 {
         })
 }
 
-/// Header of `sweep.csv`.
-pub const CSV_HEADER: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,tau_over_t0,min_p_total_pa,valid,invalid_reason";
+mod csv;
+mod point;
+mod validity;
 
-/// Header of the `sweep.csv` of a large-deflection sweep: the largest slope after w_max/h.
-pub const CSV_HEADER_LARGE_DEFLECTION: &str = "charge_mass_kg,standoff_m,peak_pressure_pa,decay_time_s,shock_factor,psi,w_max_m,t_max_s,w_max_over_h,largest_slope_rad,tau_over_t0,min_p_total_pa,valid,invalid_reason";
-
-/// The columns a sweep with stresses appends to its header: an isotropic plate's von Mises
-/// stress and its fraction of yield_stress, or a laminate's failure index; then `fails`.
-pub const CSV_STRESS_COLUMNS: &str = "max_stress_pa,stress_over_yield,fails";
-pub const CSV_FAILURE_COLUMNS: &str = "max_failure_index,fails";
-
-/// The columns a sweep with `solver.approach` other than "daa1" appends after `invalid_reason`:
-/// the model that answered ("daa1", "two_step" or "band") and, in the band, the spread between
-/// the two models' peaks (|Δw|/the larger; empty elsewhere).
-pub const CSV_APPROACH_COLUMNS: &str = "approach,model_spread";
-
-impl SweepPoint {
-    /// The `invalid_reason` cell ([`InvalidReason::label`]; "large_rotation" in place of
-    /// "large_deflection" for a large-deflection point), empty when valid.
-    pub fn invalid_label(&self) -> String {
-        self.invalid_reason
-            .map_or(String::new(), |r| r.label(self.largest_slope_rad.is_some()))
-    }
-}
-
-/// `sweep.csv`: the header and one row per point (ten significant digits); with `stresses`,
-/// the verdict's columns last.
-pub fn to_csv(points: &[SweepPoint], stresses: Option<Verdict>) -> String {
-    use crate::numfmt::sig10;
-    let large = points.iter().any(|p| p.largest_slope_rad.is_some());
-    let answered = points.iter().any(|p| p.answered_by.is_some());
-    let base = match (large, answered) {
-        (false, false) => CSV_HEADER.to_string(),
-        (true, false) => CSV_HEADER_LARGE_DEFLECTION.to_string(),
-        (false, true) => format!("{CSV_HEADER},{CSV_APPROACH_COLUMNS}"),
-        (true, true) => format!("{CSV_HEADER_LARGE_DEFLECTION},{CSV_APPROACH_COLUMNS}"),
-    };
-    let header = match stresses {
-        None => base.to_string(),
-        Some(Verdict::VonMises { .. }) => format!("{base},{CSV_STRESS_COLUMNS}"),
-        Some(Verdict::Lamina { .. }) => format!("{base},{CSV_FAILURE_COLUMNS}"),
-    };
-    crate::export::to_string(
-        &header,
-        points.iter().map(|p| {
-            let mut numbers = vec![
-                p.charge_mass_kg,
-                p.standoff_m,
-                p.peak_pressure_pa,
-                p.decay_time_s,
-                p.shock_factor,
-                p.psi,
-                p.w_max_m,
-                p.t_max_s,
-                p.w_max_over_h,
-            ];
-            if large {
-                numbers.push(p.largest_slope_rad.unwrap_or(f64::NAN));
-            }
-            numbers.push(p.tau_over_t0);
-            numbers.push(p.min_p_total_pa);
-            let mut cells: Vec<String> = numbers.into_iter().map(sig10).collect();
-            cells.push(p.valid().to_string());
-            cells.push(p.invalid_label());
-            if answered {
-                cells.push(p.answered_by.map_or("daa1", Region::name).to_string());
-                cells.push(p.model_spread.map_or(String::new(), sig10));
-            }
-            if let (Some(verdict), Some(st)) = (stresses, p.stress) {
-                cells.push(sig10(st.max_judged));
-                if matches!(verdict, Verdict::VonMises { .. }) {
-                    cells.push(sig10(st.failure_ratio));
-                }
-                cells.push(st.fails.to_string());
-            }
-            cells
-        }),
-    )
-}
+pub use csv::{
+    CSV_APPROACH_COLUMNS, CSV_FAILURE_COLUMNS, CSV_HEADER, CSV_HEADER_LARGE_DEFLECTION,
+    CSV_STRESS_COLUMNS, to_csv,
+};
+pub use validity::InvalidReason;
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn axes_include_both_ends() {
-        let log = SweepAxis {
-            from: 0.5,
-            to: 500.0,
-            points: 4,
-            spacing: Spacing::Log,
-        };
-        let v = log.values();
-        assert_eq!(v.len(), 4);
-        assert!((v[0] - 0.5).abs() < 1e-15 && (v[3] - 500.0).abs() < 1e-12);
-        assert!((v[1] - 5.0).abs() < 1e-12 && (v[2] - 50.0).abs() < 1e-12);
-        let lin = SweepAxis {
-            spacing: Spacing::Linear,
-            from: 5.0,
-            to: 150.0,
-            points: 3,
-        };
-        assert_eq!(lin.values(), vec![5.0, 77.5, 150.0]);
-        let one = SweepAxis { points: 1, ..lin };
-        assert_eq!(one.values(), vec![5.0]);
-    }
-
-    #[test]
-    fn invalid_reason_names_the_failed_bound() {
-        let label = |r: Option<InvalidReason>| r.map(|r| r.label(false));
-        assert_eq!(InvalidReason::of(0.5, 2.1), None);
-        assert_eq!(
-            label(InvalidReason::of(0.51, 2.1)).as_deref(),
-            Some("large_deflection")
-        );
-        assert_eq!(
-            label(InvalidReason::of(0.5, 2.09)).as_deref(),
-            Some("cavitation")
-        );
-        assert_eq!(
-            label(InvalidReason::of(3.0, 0.1)).as_deref(),
-            Some("large_deflection+cavitation")
-        );
-        assert_eq!(
-            InvalidReason::of(3.0, 0.1)
-                .map(|r| r.label(true))
-                .as_deref(),
-            Some("large_rotation+cavitation")
-        );
-        // The far-field bounds join the others (10 kg at 0.2 m from a 0.5 m plate: both).
-        let near = crate::model::load::far_field::FarField::of(
-            &SimilitudeConstants::REID_1996,
-            10.0,
-            0.2,
-            Some((0.5, 0.5)),
-            1500.0,
-        );
-        assert_eq!(
-            label(InvalidReason::with_far_field(None, &near)).as_deref(),
-            Some("near_field+similitude_range")
-        );
-        assert_eq!(
-            label(InvalidReason::with_far_field(
-                InvalidReason::of(0.1, 1.0),
-                &near
-            ))
-            .as_deref(),
-            Some("cavitation+near_field+similitude_range")
-        );
-    }
-}
+mod tests;
