@@ -183,6 +183,17 @@ impl Labels {
     }
 }
 
+/// Where an iso-line's label may sit, in order of preference: beside the midpoints of its
+/// segments at 1/2, 1/3, 2/3, 1/6, 5/6 of the line and at its two ends.
+fn along(segments: &[[(f64, f64); 2]]) -> Vec<(f64, f64)> {
+    let n = segments.len();
+    [n / 2, n / 3, 2 * n / 3, n / 6, 5 * n / 6, 0, n - 1]
+        .iter()
+        .map(|&k| segments[k.min(n - 1)])
+        .map(|[(ax, ay), (bx, by)]| ((ax + bx) / 2.0 + 3.0, (ay + by) / 2.0 - 3.0))
+        .collect()
+}
+
 /// The map of `points` (charge-major, as [`crate::sweep::run`] returns them) over the grid
 /// `charges` × `standoffs`; with a stress verdict (`failure`, what failing means) the failure
 /// boundary, the iso-line of the failure ratio at 1, and the failing points hatched.
@@ -345,13 +356,7 @@ pub fn sweep_svg(
             s.push_str(&polyline(seg, style));
         }
         let label = sig(level, 2);
-        let n = segments.len();
-        let candidates: Vec<(f64, f64)> = [n / 2, n / 3, 2 * n / 3, n / 6, 5 * n / 6, 0, n - 1]
-            .iter()
-            .map(|&k| segments[k.min(n - 1)])
-            .map(|[(ax, ay), (bx, by)]| ((ax + bx) / 2.0 + 3.0, (ay + by) / 2.0 - 3.0))
-            .collect();
-        let (lx, ly) = labels.place(&candidates, &label, 11);
+        let (lx, ly) = labels.place(&along(&segments), &label, 11);
         s.push_str(&self::label(lx, ly, 11, &label));
     }
     // With solver.approach, the paper's two regions (Sec. 5.2.2): the τ/T0 iso-lines at 0.57
@@ -375,13 +380,7 @@ pub fn sweep_svg(
             for seg in &segments {
                 s.push_str(&polyline(seg, REGION_STYLE));
             }
-            let n = segments.len();
-            let candidates: Vec<(f64, f64)> = [n / 2, n / 3, 2 * n / 3, n / 6, 5 * n / 6, 0, n - 1]
-                .iter()
-                .map(|&k| segments[k.min(n - 1)])
-                .map(|[(ax, ay), (bx, by)]| ((ax + bx) / 2.0 + 3.0, (ay + by) / 2.0 - 3.0))
-                .collect();
-            let (lx, ly) = labels.place(&candidates, name, 10);
+            let (lx, ly) = labels.place(&along(&segments), name, 10);
             s.push_str(&self::label(lx, ly, 10, name));
         }
     }

@@ -197,6 +197,25 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
                 ..Check::default()
             });
         }
+        if psi < PSI_LOWER {
+            // The paper's two statements of the two-step's region together: there the two-step
+            // "converge[s] to the numerical model with cavitation" and DAA1 "underestimates the
+            // response since this model allows negative pressures", so DAA1 lies below it.
+            checks.add(Kind::Reproduction, format!("claim/daa1_below_two_step/case_{case}"), Check {
+                name: format!("case {case}: DAA1 below the two-step (psi = {})", sig(psi, 3)),
+                source: "Sec. 5.2.2: in the two-step's region (τ/T0 < 0.57, ψ < 8.7) \"the two-step approach seems to converge to the numerical model with cavitation\" and \"the present analytical (DAA1) approach underestimates the response since this model allows negative pressures\"; ŵ DAA1 against ŵ two-step (the two-step standing for the cavitating model, as the first statement has it)".into(),
+                computed: w_daa1,
+                reference: w_two,
+                unit: "1".into(),
+                relation: Relation::AtMost,
+                tolerance: Tolerance::absolute(0.0, "one-sided claim"),
+                claim: Some(Claim::new(
+                    "Sec. 5.2.2",
+                    &format!("the present analytical (DAA1) approach underestimates the response since this model allows negative pressures (case {case}, against the two-step, which converges to the model with cavitation there)"),
+                )),
+                ..Check::default()
+            });
+        }
     }
     let ours = Curve::new(
         daa1_pts.iter().map(|q| q.0).collect(),
