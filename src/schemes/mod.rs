@@ -32,7 +32,8 @@ pub enum Scheme {
 impl Scheme {
     /// The order p of the scheme's error in the peak, ε ∝ Δt^p: NSFD's lagged total pressure
     /// makes it first order (measured 0.99 over 1e-5 → 1e-6 s on the steel plate of
-    /// [`crate::simulate::accuracy`], `estimate_error_falls_with_the_schemes_order`), RK4
+    /// [`crate::simulate::accuracy`], `tests/model/verification.rs`,
+    /// `estimate_error_falls_with_the_schemes_order`), RK4
     /// fourth; the exact propagator has no error from the step (infinite order).
     pub fn peak_error_order(self) -> f64 {
         match self {

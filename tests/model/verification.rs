@@ -855,3 +855,34 @@ fn cavitation_is_refused_on_a_plate_of_one_mode_as_on_any_plate() {
     let rigid = rigid_system();
     assert_eq!(check_run(&rigid, &sv).map(|c| c.steps()).unwrap(), 1000);
 }
+
+/// The accuracy estimate of `solver.tolerance` falls with the scheme's order
+/// ([`undex_daa::schemes::Scheme::peak_error_order`]): on the steel panel of
+/// `src/simulate/accuracy.rs`'s module doc (`examples/scenarios/my_panel.toml`, 36 modes,
+/// 10 ms) NSFD's ε(Δt) falls by a decade per decade of Δt from 1e-5 to 1e-6 s (order 1 ± 0.15).
+#[test]
+fn estimate_error_falls_with_the_schemes_order() {
+    let path = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/scenarios/my_panel.toml"
+    ));
+    let s = undex_daa::scenario::Scenario::load(path).unwrap();
+    let (wave, structure, solver) = s.simulation().unwrap();
+    let system = s.system(wave, structure).unwrap();
+    let at = |dt: f64| {
+        let nsfd = undex_daa::simulate::Solver {
+            scheme: Scheme::Nsfd,
+            time_step_s: dt,
+            ..solver
+        };
+        undex_daa::simulate::accuracy::estimate(&system, &nsfd, None)
+            .unwrap()
+            .relative_error()
+    };
+    let order = (at(1e-5) / at(1e-6)).log10();
+    assert!(
+        (order - 1.0).abs() < 0.15,
+        "NSFD's estimate falls with order {order}"
+    );
+    assert_eq!(Scheme::Nsfd.peak_error_order(), 1.0);
+}
