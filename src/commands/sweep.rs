@@ -63,7 +63,7 @@ pub fn sweep(scenario: &Path, dir: &Path, console: &dyn Console) -> super::Comma
     };
     let invalid = count(&|_| true);
     let large = count(&|r| r.large_deflection());
-    let cavitation = count(&|r| r.cavitation());
+    let cavitation = count(&|r| r.outside_region());
     let far_field = count(&|r| r.far_field());
     let negative = points.iter().filter(|p| p.min_p_total_pa < 0.0).count();
     let deflection_bound = match s.large_deflection {

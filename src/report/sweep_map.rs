@@ -252,7 +252,7 @@ pub fn sweep_svg(
             };
             let ((x0, x1), (y0, y1)) = (half(&xs, j), half(&ys, i));
             for (fails, fill) in [
-                (reason.cavitation(), CAVITATION_SHADE),
+                (reason.outside_region(), CAVITATION_SHADE),
                 (reason.large_deflection(), LARGE_DEFLECTION_SHADE),
                 (reason.far_field(), FAR_FIELD_SHADE),
             ] {
@@ -454,7 +454,7 @@ pub fn sweep_svg(
     // Where both bounds fail the two hatchings cross: an entry of its own, where a point has it.
     if points.iter().any(|p| {
         p.invalid_reason
-            .is_some_and(|r| r.large_deflection() && r.cavitation())
+            .is_some_and(|r| r.large_deflection() && r.outside_region())
     }) {
         entries.push((BOTH_SHADES, "invalid: both (cross-hatched)".to_string()));
     }

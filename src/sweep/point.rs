@@ -64,19 +64,20 @@ pub(super) fn point_with(
         })
     });
     let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();
-    // The τ/T0 bound of the model that answered (Sec. 5.2.2).
-    let outside_region = match region {
-        Region::Daa1 => tau_over_t0 < MIN_DECAY_OVER_T0,
-        Region::TwoStep => tau_over_t0 >= TWO_STEP_MAX_DECAY_OVER_T0,
-        Region::Band => false,
+    // The τ/T0 bound of the model that answered (Sec. 5.2.2); none in the band.
+    let deflection_fails = match summary.peak_slope_rad {
+        Some(slope) => slope > crate::model::membrane::MODERATE_ROTATION_LIMIT_RAD,
+        None => w_max_over_h > SMALL_DEFLECTION_LIMIT,
     };
-    let invalid_reason = match summary.peak_slope_rad {
-        Some(slope) => InvalidReason::of_bounds(
-            slope > crate::model::membrane::MODERATE_ROTATION_LIMIT_RAD,
-            outside_region,
-        ),
-        None => InvalidReason::of_bounds(w_max_over_h > SMALL_DEFLECTION_LIMIT, outside_region),
+    let invalid_reason = InvalidReason {
+        two_step_range: region == Region::TwoStep && tau_over_t0 >= TWO_STEP_MAX_DECAY_OVER_T0,
+        ..InvalidReason::of_bounds(
+            deflection_fails,
+            region == Region::Daa1 && tau_over_t0 < MIN_DECAY_OVER_T0,
+        )
+        .unwrap_or_default()
     };
+    let invalid_reason = Some(invalid_reason).filter(|r| *r != InvalidReason::default());
     let far = crate::model::load::far_field::FarField::of(
         &inputs.constants,
         charge_mass_kg,

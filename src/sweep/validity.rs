@@ -9,10 +9,14 @@ pub struct InvalidReason {
     /// w_max/h > [`SMALL_DEFLECTION_LIMIT`] (Sec. 5.1), or in large deflection the slope above
     /// the moderate-rotation bound.
     pub deflection: bool,
-    /// τ/T0 outside the answering model's region (Sec. 5.2.2, Fig. 10): below
-    /// [`MIN_DECAY_OVER_T0`] for DAA1, at or above [`crate::model::two_step::TWO_STEP_MAX_DECAY_OVER_T0`] for the
-    /// two-step; never in the band, where both run.
+    /// τ/T0 < [`MIN_DECAY_OVER_T0`] for a point DAA1 answers (Sec. 5.2.2, Fig. 10: there
+    /// cavitation, which the plate model does not carry, starts to matter).
     pub cavitation: bool,
+    /// τ/T0 ≥ [`crate::model::two_step::TWO_STEP_MAX_DECAY_OVER_T0`] for a point the two-step
+    /// answers (`approach = "two_step"`): outside the region where the paper finds it close to
+    /// the numerical model with cavitation (Sec. 5.2.2). Neither bound applies in the band
+    /// between the regions, where both models run.
+    pub two_step_range: bool,
     /// The standoff is too close for a plane wave over the plate
     /// ([`crate::model::load::far_field::FarField::near_field`]; Sec. 2).
     pub near_field: bool,
@@ -56,12 +60,17 @@ impl InvalidReason {
 
     /// `Some(self)` when a bound fails.
     fn some(self) -> Option<InvalidReason> {
-        (self.deflection || self.cavitation || self.near_field || self.similitude).then_some(self)
+        (self.deflection
+            || self.cavitation
+            || self.two_step_range
+            || self.near_field
+            || self.similitude)
+            .then_some(self)
     }
 
     /// The `invalid_reason` cell of `sweep.csv`: the bounds failed, joined by "+", in the order
     /// deflection ("large_deflection", or "large_rotation" for `large_rotation`), "cavitation",
-    /// "near_field", "similitude_range".
+    /// "two_step_range", "near_field", "similitude_range".
     pub fn label(self, large_rotation: bool) -> String {
         [
             (
@@ -73,6 +82,7 @@ impl InvalidReason {
                 },
             ),
             (self.cavitation, "cavitation"),
+            (self.two_step_range, "two_step_range"),
             (self.near_field, "near_field"),
             (self.similitude, "similitude_range"),
         ]
@@ -89,6 +99,11 @@ impl InvalidReason {
 
     pub fn cavitation(self) -> bool {
         self.cavitation
+    }
+
+    /// τ/T0 outside the answering model's region: DAA1's (`cavitation`) or the two-step's.
+    pub fn outside_region(self) -> bool {
+        self.cavitation || self.two_step_range
     }
 
     /// Either far-field bound (the load is not the model's plane wave of Eq. (2)).

@@ -443,7 +443,10 @@ fn by_region_answers_every_point_with_the_model_of_its_region() {
                 Region::Band => false,
             };
             assert!(!outside);
-            assert!(!b.invalid_reason.is_some_and(|r| r.cavitation()), "{b:?}");
+            assert!(
+                !b.invalid_reason.is_some_and(|r| r.outside_region()),
+                "{b:?}"
+            );
             assert_eq!(d.answered_by, None, "the default approach adds no column");
         }
         let csv = sweep::to_csv(&by_region, None);
@@ -457,7 +460,8 @@ fn by_region_answers_every_point_with_the_model_of_its_region() {
         // Forced, the two-step outside its region is marked by the τ/T0 bound.
         for t in &two_step {
             assert_eq!(
-                t.invalid_reason.is_some_and(|r| r.cavitation()),
+                t.invalid_reason
+                    .is_some_and(|r| r.label(false).contains("two_step_range")),
                 t.tau_over_t0 >= 0.57,
                 "{t:?}"
             );
