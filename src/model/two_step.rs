@@ -388,6 +388,36 @@ mod tests {
         );
     }
 
+    /// Stage II stepped from output to output (the exact scheme's output interval, whose turn
+    /// watch starts here from a state in motion, not at rest) finds the peak of the Δt grid:
+    /// the same peak and time as at every step, on 144 modes over 2 ms.
+    #[test]
+    fn the_free_response_peak_is_the_same_from_output_to_output() {
+        let paper = paper::Paper::bundled().unwrap();
+        let plate = paper.cfrp_plate(paper::THICK_SIDE_M, Default::default());
+        let wave = IncidentWave::Exponential {
+            peak_pressure_pa: 1.939e6,
+            decay_time_s: 0.051e-3,
+        };
+        let fluid = Fluid::SEA_WATER;
+        let daa1 = ModalSystem::plate(fluid, wave, &plate, 12, AddedMassModel::Greenspon);
+        let stage = stage_one(&fluid, &wave, plate.areal_mass_kg_per_m2()).unwrap();
+        let system = free_response(&daa1, &stage).unwrap();
+        let peak = |every: u64| {
+            let solver = crate::simulate::Solver {
+                output_every: every,
+                ..crate::simulate::solver(crate::schemes::Scheme::Exact, 1e-7, 2e-3)
+            };
+            let s =
+                crate::simulate::run(&system, &solver, &[], Default::default(), |_, _, _| Ok(()))
+                    .unwrap();
+            (s.peak_abs_deflection_m, s.peak_time_s)
+        };
+        let (every_step, interval) = (peak(1), peak(100));
+        crate::assert_rel!(interval.0, every_step.0, 1e-12);
+        assert_eq!(interval.1, every_step.1);
+    }
+
     /// What stage II does not carry is refused by its field.
     #[test]
     fn the_free_response_refuses_what_it_does_not_carry() {
