@@ -270,6 +270,25 @@ pub struct Check {
     pub claim: Option<Claim>,
 }
 
+impl Check {
+    /// The reference, unit and tolerance of a check against a printed value: ± half a unit of
+    /// its last printed digit, `reason` saying why nothing else enters (or what the digits
+    /// resolve). The one helper of the printed-digit checks; the caller adds name, source,
+    /// computed value and expected outcome (`Check { …, ..Check::against_printed(…) }`).
+    pub fn against_printed(
+        printed: &crate::reference::PrintedValue,
+        unit: &str,
+        reason: impl Into<String>,
+    ) -> Check {
+        Check {
+            reference: printed.value,
+            unit: unit.into(),
+            tolerance: Tolerance::absolute(printed.half_unit, reason),
+            ..Check::default()
+        }
+    }
+}
+
 /// A decided check: the record written to `checks.csv` and the report.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CheckRecord {

@@ -54,12 +54,6 @@ pub(super) fn mindlin_isotropic(
                 i + 1
             ),
             computed: ours,
-            reference: printed.value,
-            unit: "1".into(),
-            tolerance: Tolerance::absolute(
-                printed.half_unit,
-                format!("printed to ±{}; the same theory (Mindlin plate: FSDT with rotatory inertia), solved exactly by Navier", printed.half_unit),
-            ),
             expected: if MINDLIN_BEYOND_PRINT.contains(&(i + 1)) {
                 Expected::KnownDiscrepancy {
                     cause: format!(
@@ -75,7 +69,7 @@ pub(super) fn mindlin_isotropic(
             } else {
                 Expected::Pass
             },
-            ..Check::default()
+            ..Check::against_printed(&printed, "1", format!("printed to ±{}; the same theory (Mindlin plate: FSDT with rotatory inertia), solved exactly by Navier", printed.half_unit))
         });
         table.row(vec![
             source,

@@ -48,12 +48,6 @@ pub(super) fn fv52(
                 r.mode_number
             ),
             computed: ours,
-            reference: r.f_hz.value,
-            unit: "Hz".into(),
-            tolerance: Tolerance::absolute(
-                r.f_hz.half_unit,
-                format!("printed to ±{} Hz", r.f_hz.half_unit),
-            ),
             expected: if FV52_BEYOND_PRINT.contains(&r.mode_number.as_str()) {
                 Expected::KnownDiscrepancy {
                     cause: format!(
@@ -69,7 +63,7 @@ pub(super) fn fv52(
             } else {
                 Expected::Pass
             },
-            ..Check::default()
+            ..Check::against_printed(&r.f_hz, "Hz", format!("printed to ±{} Hz", r.f_hz.half_unit))
         });
         let without = paper.frequency_in_air_hz(r.mode);
         let paper_gap = (without - r.f_hz.value) / r.f_hz.value;

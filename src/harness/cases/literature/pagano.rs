@@ -170,13 +170,7 @@ pub(super) fn pagano(
                     i + 1
                 ),
                 computed: ours,
-                reference: printed.value,
-                unit: "1".into(),
-                tolerance: Tolerance::absolute(
-                    printed.half_unit,
-                    "half a unit of the printed last digit: the same theory, solved exactly",
-                ),
-                ..Check::default()
+                ..Check::against_printed(&printed, "1", "half a unit of the printed last digit: the same theory, solved exactly")
             },
         );
     }

@@ -122,12 +122,6 @@ pub(super) fn reddy_chao(
                 r.a_over_h
             ),
             computed: r.ours,
-            reference: r.printed.value,
-            unit: "–".into(),
-            tolerance: Tolerance::absolute(
-                r.printed.half_unit,
-                format!("printed to ±{}", r.printed.half_unit),
-            ),
             expected: if REDDY_CHAO_BEYOND_PRINT.contains(&r.a_over_h) {
                 Expected::KnownDiscrepancy {
                     cause: format!(
@@ -142,7 +136,7 @@ pub(super) fn reddy_chao(
             } else {
                 Expected::Pass
             },
-            ..Check::default()
+            ..Check::against_printed(&r.printed, "–", format!("printed to ±{}", r.printed.half_unit))
         });
         table.row(vec![
             format!("{}", r.a_over_h),

@@ -65,13 +65,7 @@ pub(super) fn whitney_pagano(
                 "Whitney & Pagano (1970), exact FSDT, as reproduced in Table 6 of Natarajan et al. (arXiv:1312.4032) and transcribed in saullocastro/panels (reference/{file}, a/h = {a_over_h})"
             ),
             computed: ours,
-            reference: printed.value,
-            unit: "–".into(),
-            tolerance: Tolerance::absolute(
-                printed.half_unit,
-                format!("printed to ±{}; the same theory (FSDT with rotatory inertia, k = 5/6), solved exactly by Navier", printed.half_unit),
-            ),
-            ..Check::default()
+            ..Check::against_printed(&printed, "–", format!("printed to ±{}; the same theory (FSDT with rotatory inertia, k = 5/6), solved exactly by Navier", printed.half_unit))
         });
         table.row(vec![
             format!("{a_over_h}"),

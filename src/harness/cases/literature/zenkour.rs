@@ -110,12 +110,6 @@ pub(super) fn zenkour(
                     i + 1
                 ),
                 computed: exact,
-                reference: printed.value,
-                unit: "1".into(),
-                tolerance: Tolerance::absolute(
-                    printed.half_unit,
-                    "half a unit of the printed last digit: the same theory",
-                ),
                 expected: if off.abs() <= printed.half_unit {
                     Expected::Pass
                 } else {
@@ -133,7 +127,7 @@ pub(super) fn zenkour(
                         ),
                     }
                 },
-                ..Check::default()
+                ..Check::against_printed(&printed, "1", "half a unit of the printed last digit: the same theory")
             },
         );
         checks.add(
@@ -149,12 +143,6 @@ pub(super) fn zenkour(
                     i + 1
                 ),
                 computed: ours,
-                reference: printed.value,
-                unit: "1".into(),
-                tolerance: Tolerance::absolute(
-                    printed.half_unit,
-                    "half a unit of the printed last digit",
-                ),
                 expected: Expected::KnownDiscrepancy {
                     cause: "a theory difference, not a numerical one: 3-D elasticity against FSDT's single shear strain per section (k = 5/6), which underestimates the shear deflection of a strongly orthotropic cross-ply (E1/G13 = 50); the gap is 17 % at a/h = 4 and falls as (h/a)² once the plate is thin, 0.95 % at a/h = 50 and 0.24 % at 100".into(),
                     band: crate::harness::compare::Band::relative_around(
@@ -163,7 +151,7 @@ pub(super) fn zenkour(
                         "the theories' difference, FSDT against our exact 3-D solution of the same plate (computed), ± how far Zenkour's value may sit off that solution (the exact-3-D row's band, 2e-4) and half a printed unit",
                     ),
                 },
-                ..Check::default()
+                ..Check::against_printed(&printed, "1", "half a unit of the printed last digit")
             },
         );
     }

@@ -160,14 +160,8 @@ pub(super) fn aerospatiale_c6(
                     i + 1
                 ),
                 computed: ours,
-                reference: printed.value,
-                unit: "1".into(),
-                tolerance: Tolerance::absolute(
-                    printed.half_unit,
-                    "the factor is printed to 2 decimals: ± half a unit; the computation is exact (the in-plane laminate solution and the criterion, no series)",
-                ),
                 expected: Expected::Pass,
-                ..Check::default()
+                ..Check::against_printed(&printed, "1", "the factor is printed to 2 decimals: ± half a unit; the computation is exact (the in-plane laminate solution and the criterion, no series)")
             },
         );
         table.row(vec![
