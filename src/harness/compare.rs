@@ -271,6 +271,28 @@ pub struct Check {
 }
 
 impl Check {
+    /// A one-sided claim of the paper's prose, `computed` ≤ `bound` (unit `unit`), exactly:
+    /// the claim states an ordering, not a value with digits.
+    pub fn claim_at_most(
+        name: impl Into<String>,
+        source: impl Into<String>,
+        (computed, bound): (f64, f64),
+        unit: &str,
+        claim: Claim,
+    ) -> Check {
+        Check {
+            name: name.into(),
+            source: source.into(),
+            computed,
+            reference: bound,
+            unit: unit.into(),
+            relation: Relation::AtMost,
+            tolerance: Tolerance::absolute(0.0, "one-sided claim"),
+            claim: Some(claim),
+            ..Check::default()
+        }
+    }
+
     /// The reference, unit and tolerance of a check against a printed value: ± half a unit of
     /// its last printed digit, `reason` saying why nothing else enters (or what the digits
     /// resolve). The one helper of the printed-digit checks; the caller adds name, source,

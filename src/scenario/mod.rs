@@ -208,40 +208,21 @@ impl Scenario {
         } else {
             None
         };
-        match load.as_deref() {
-            Some("exponential") => parse_structure_kind::<ExponentialLoad>(
-                file,
-                text,
-                table,
-                &v,
-                structure.as_deref(),
-                material.as_deref(),
-            ),
-            Some("step") => parse_structure_kind::<StepLoad>(
-                file,
-                text,
-                table,
-                &v,
-                structure.as_deref(),
-                material.as_deref(),
-            ),
-            Some("tnt") => parse_structure_kind::<TntLoad>(
-                file,
-                text,
-                table,
-                &v,
-                structure.as_deref(),
-                material.as_deref(),
-            ),
-            _ => parse_structure_kind::<Absent>(
-                file,
-                text,
-                table,
-                &v,
-                structure.as_deref(),
-                material.as_deref(),
-            ),
-        }
+        // The load's kind picks the typed shell the file is read into.
+        let parse = match load.as_deref() {
+            Some("exponential") => parse_structure_kind::<ExponentialLoad>,
+            Some("step") => parse_structure_kind::<StepLoad>,
+            Some("tnt") => parse_structure_kind::<TntLoad>,
+            _ => parse_structure_kind::<Absent>,
+        };
+        parse(
+            file,
+            text,
+            table,
+            &v,
+            structure.as_deref(),
+            material.as_deref(),
+        )
     }
 
     fn missing(&self, section: &str, purpose: &str) -> InputError {

@@ -5,7 +5,7 @@
 use super::two_step_path;
 use crate::harness::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Kind, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Kind};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::slots::{FigureSlot, figure_point_checks, paired, read_digitized_first};
@@ -126,16 +126,14 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     );
     let slot_table = figure_point_checks(store, &slots, &mut checks)?;
     let underestimate = "the results of analytical (two-step) approach underestimate in all cases";
-    let one_sided = |name: &str, method: &str, computed: f64, reference: f64, claim: Claim| Check {
-        name: name.into(),
-        source: format!("Sec. 5.2.1: \"{underestimate}\"; {method}"),
-        computed,
-        reference,
-        unit: "1".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "one-sided claim"),
-        claim: Some(claim),
-        ..Check::default()
+    let one_sided = |name: &str, method: &str, computed: f64, reference: f64, claim: Claim| {
+        Check::claim_at_most(
+            name,
+            format!("Sec. 5.2.1: \"{underestimate}\"; {method}"),
+            (computed, reference),
+            "1",
+            claim,
+        )
     };
     checks.add(
         Kind::Reproduction,

@@ -7,7 +7,7 @@
 use super::two_step_path;
 use crate::harness::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
+use crate::harness::compare::{Check, CheckList, Expected, Kind, Tolerance};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
@@ -182,39 +182,31 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             sig(w_two / w_daa1, 3),
         ]);
         if psi >= PSI_UPPER {
-            checks.add(Kind::Reproduction, format!("claim/two_step_below_daa1/case_{case}"), Check {
-                name: format!("case {case}: two-step below DAA1 (psi = {})", sig(psi, 3)),
-                source: "Sec. 5.2.2: \"all the results of analytical (two-step) approach are underestimated in that region\" (τ/T0 ≥ 2.1, ψ ≥ 33); ŵ two-step against ŵ DAA1".into(),
-                computed: w_two,
-                reference: w_daa1,
-                unit: "1".into(),
-                relation: Relation::AtMost,
-                tolerance: Tolerance::absolute(0.0, "one-sided claim"),
-                claim: Some(Claim::new(
+            checks.add(Kind::Reproduction, format!("claim/two_step_below_daa1/case_{case}"), Check::claim_at_most(
+                format!("case {case}: two-step below DAA1 (psi = {})", sig(psi, 3)),
+                "Sec. 5.2.2: \"all the results of analytical (two-step) approach are underestimated in that region\" (τ/T0 ≥ 2.1, ψ ≥ 33); ŵ two-step against ŵ DAA1",
+                (w_two, w_daa1),
+                "1",
+                Claim::new(
                     "Sec. 5.2.2",
                     &format!("all the results of analytical (two-step) approach are underestimated in that region (case {case})"),
-                )),
-                ..Check::default()
-            });
+                ),
+            ));
         }
         if psi < PSI_LOWER {
             // The paper's two statements of the two-step's region together: there the two-step
             // "converge[s] to the numerical model with cavitation" and DAA1 "underestimates the
             // response since this model allows negative pressures", so DAA1 lies below it.
-            checks.add(Kind::Reproduction, format!("claim/daa1_below_two_step/case_{case}"), Check {
-                name: format!("case {case}: DAA1 below the two-step (psi = {})", sig(psi, 3)),
-                source: "Sec. 5.2.2: in the two-step's region (τ/T0 < 0.57, ψ < 8.7) \"the two-step approach seems to converge to the numerical model with cavitation\" and \"the present analytical (DAA1) approach underestimates the response since this model allows negative pressures\"; ŵ DAA1 against ŵ two-step (the two-step standing for the cavitating model, as the first statement has it)".into(),
-                computed: w_daa1,
-                reference: w_two,
-                unit: "1".into(),
-                relation: Relation::AtMost,
-                tolerance: Tolerance::absolute(0.0, "one-sided claim"),
-                claim: Some(Claim::new(
+            checks.add(Kind::Reproduction, format!("claim/daa1_below_two_step/case_{case}"), Check::claim_at_most(
+                format!("case {case}: DAA1 below the two-step (psi = {})", sig(psi, 3)),
+                "Sec. 5.2.2: in the two-step's region (τ/T0 < 0.57, ψ < 8.7) \"the two-step approach seems to converge to the numerical model with cavitation\" and \"the present analytical (DAA1) approach underestimates the response since this model allows negative pressures\"; ŵ DAA1 against ŵ two-step (the two-step standing for the cavitating model, as the first statement has it)",
+                (w_daa1, w_two),
+                "1",
+                Claim::new(
                     "Sec. 5.2.2",
                     &format!("the present analytical (DAA1) approach underestimates the response since this model allows negative pressures (case {case}, against the two-step, which converges to the model with cavitation there)"),
-                )),
-                ..Check::default()
-            });
+                ),
+            ));
         }
     }
     let ours = Curve::new(

@@ -5,7 +5,7 @@
 
 use crate::harness::HarnessError;
 use crate::harness::claims::{Claim, Untestable};
-use crate::harness::compare::{Check, CheckList, Kind, Relation, Tolerance, slug};
+use crate::harness::compare::{Check, CheckList, Kind, Tolerance, slug};
 use crate::harness::curves::Curve;
 use crate::harness::figure::{Figure, Panel, Series};
 use crate::harness::prose::Prose;
@@ -189,17 +189,13 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     checks.add(
         Kind::Reproduction,
         "claim/thick_deflects_less",
-        Check {
-            name: "thick plate deflects less per unit pressure than the thin plate".into(),
-            source: stiffer.cited_with("(w_max/h)/P0 thick against thin"),
-            computed: slopes[1],
-            reference: slopes[0],
-            unit: "1/Pa".into(),
-            relation: Relation::AtMost,
-            tolerance: Tolerance::absolute(0.0, "one-sided claim"),
-            claim: Some(stiffer),
-            ..Check::default()
-        },
+        Check::claim_at_most(
+            "thick plate deflects less per unit pressure than the thin plate",
+            stiffer.cited_with("(w_max/h)/P0 thick against thin"),
+            (slopes[1], slopes[0]),
+            "1/Pa",
+            stiffer,
+        ),
     );
     Ok(CaseOutput {
         name: NAME.into(),
