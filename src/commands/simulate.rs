@@ -51,15 +51,9 @@ pub fn simulate(
         crate::model::daa1::Structure::Plate { plate, .. } => Some(plate),
         crate::model::daa1::Structure::Rigid(_) => None,
     };
-    let answer = simulate::answer::Answer::of(
-        s.approach,
-        &s.fluid,
-        plate,
-        &wave,
-        s.system(wave, structure)?,
-        &solver,
-    )
-    .map_err(named)?;
+    let answer =
+        simulate::answer::Answer::of(s.approach, plate, s.system(wave, structure)?, &solver)
+            .map_err(named)?;
     let system = &answer.system;
     let mut stress_output = if stresses {
         Some(super::stress_output::StressOutput::of(

@@ -83,6 +83,16 @@ impl Region {
         }
     }
 
+    /// Whether τ/T0 lies where the paper finds this region's model good (Sec. 5.2.2): always
+    /// in the band, where both run.
+    pub fn holds(self, tau_over_t0: f64) -> bool {
+        match self {
+            Region::Daa1 => tau_over_t0 >= MIN_DECAY_OVER_T0,
+            Region::TwoStep => tau_over_t0 < TWO_STEP_MAX_DECAY_OVER_T0,
+            Region::Band => true,
+        }
+    }
+
     /// Its name in `sweep.csv`'s `approach` column.
     pub fn name(self) -> &'static str {
         match self {
@@ -138,6 +148,20 @@ pub fn stage_one(fluid: &Fluid, wave: &IncidentWave, ms_kg_per_m2: f64) -> Optio
             * impulse_reduction_factor(psi),
         cavitation_time_s: cavitation_time_s(decay_time_s, psi),
     })
+}
+
+/// Both stages for the DAA1 system `daa1`: stage I of its wave on its plate ([`stage_one`]) and
+/// stage II written from it ([`free_response`]).
+pub fn two_step_of(daa1: &ModalSystem) -> Result<(StageOne, ModalSystem), TwoStepError> {
+    let stage = stage_one(&daa1.fluid, &daa1.wave, daa1.areal_mass_kg_per_m2)
+        .ok_or(TwoStepError::NeedsExponentialWave)?;
+    Ok((stage, free_response(daa1, &stage)?))
+}
+
+/// The spread of the two models' peaks in the band, |w_DAA1 − w_two-step| / the larger: the
+/// stated model uncertainty of a `by_region` answer there.
+pub fn model_spread(w_daa1_m: f64, w_two_step_m: f64) -> f64 {
+    (w_daa1_m - w_two_step_m).abs() / w_daa1_m.max(w_two_step_m)
 }
 
 /// A DAA1 system that stage II cannot be written from, by the field that makes it so.

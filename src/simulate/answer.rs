@@ -4,7 +4,6 @@
 //! `psi_sweep` and `impulse_sweep` cases check the paper's loads through it.
 
 use crate::model::daa1::ModalSystem;
-use crate::model::fluid::Fluid;
 use crate::model::load::incident::IncidentWave;
 use crate::model::plate::Plate;
 use crate::model::two_step::{self, Approach, Region, StageOne};
@@ -27,30 +26,26 @@ pub struct Answer {
 
 impl Answer {
     /// The answer of `approach` for the DAA1 system `daa1` of `plate` (`None`: the rigid
-    /// plate) under `wave` in `fluid`: in the band both models are run without output
-    /// (`solver`) and the one with the larger peak answers. A system stage II cannot be written
-    /// from is an error naming its field ([`two_step::free_response`]).
+    /// plate), under the system's own wave and fluid: in the band both models are run without
+    /// output (`solver`) and the one with the larger peak answers. A system stage II cannot be
+    /// written from is an error naming its field ([`two_step::free_response`]).
     pub fn of(
         approach: Approach,
-        fluid: &Fluid,
         plate: Option<&Plate>,
-        wave: &IncidentWave,
         daa1: ModalSystem,
         solver: &Solver,
     ) -> Result<Answer, SimulationError> {
+        let wave = daa1.wave;
         let tau_over_t0 = plate
             .filter(|_| matches!(wave, IncidentWave::Exponential { .. }))
             .map(|p| wave.decay_time_s() / p.reference_period_t0_s());
-        let stage = two_step::stage_one(fluid, wave, daa1.areal_mass_kg_per_m2);
+        let stage = two_step::stage_one(&daa1.fluid, &wave, daa1.areal_mass_kg_per_m2);
         let region = match tau_over_t0 {
             Some(r) => approach.region(r),
             None if approach == Approach::TwoStep => Region::TwoStep,
             None => Region::Daa1,
         };
-        let free = |daa1: &ModalSystem| -> Result<ModalSystem, SimulationError> {
-            let stage = stage.ok_or(two_step::TwoStepError::NeedsExponentialWave)?;
-            Ok(two_step::free_response(daa1, &stage)?)
-        };
+        let free = |daa1: &ModalSystem| two_step::two_step_of(daa1).map(|(_, free)| free);
         let (system, band) = match region {
             Region::Daa1 => (daa1, None),
             Region::TwoStep => (free(&daa1)?, None),
@@ -79,7 +74,7 @@ impl Answer {
     /// In the band, |w_DAA1 − w_two-step| / the larger: the stated model uncertainty.
     pub fn model_spread(&self) -> Option<f64> {
         self.band
-            .map(|(w_daa1, w_two)| (w_daa1 - w_two).abs() / w_daa1.max(w_two))
+            .map(|(w_daa1, w_two)| two_step::model_spread(w_daa1, w_two))
     }
 }
 

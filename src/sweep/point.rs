@@ -3,9 +3,9 @@
 
 use super::{InvalidReason, PointStress, SweepInputs, SweepPoint};
 use crate::model::load::similitude::shock_factor;
-use crate::model::plate::{MIN_DECAY_OVER_T0, SMALL_DEFLECTION_LIMIT};
+use crate::model::plate::SMALL_DEFLECTION_LIMIT;
 use crate::model::stress::field::{StressField, StressPeaks};
-use crate::model::two_step::{self, Approach, Region, TWO_STEP_MAX_DECAY_OVER_T0};
+use crate::model::two_step::{self, Approach, Region};
 use crate::simulate::{RunControl, SimulationError};
 
 /// The point of `inputs` at (`charge_mass_kg`, `standoff_m`); `exact` is the plate's exact
@@ -22,11 +22,7 @@ pub(super) fn point_with(
     let decay_time_s = wave.decay_time_s();
     let tau_over_t0 = decay_time_s / inputs.plate.reference_period_t0_s();
     let region = inputs.approach.region(tau_over_t0);
-    let two_step_system = || -> Result<_, SimulationError> {
-        let stage = two_step::stage_one(&inputs.fluid, &wave, daa1.areal_mass_kg_per_m2)
-            .ok_or(two_step::TwoStepError::NeedsExponentialWave)?;
-        Ok(two_step::free_response(&daa1, &stage)?)
-    };
+    let two_step_system = || two_step::two_step_of(&daa1).map(|(_, free)| free);
     let mut peaks = StressPeaks::default();
     let (summary, peaks, model_spread) = match region {
         Region::Daa1 => {
@@ -46,7 +42,7 @@ pub(super) fn point_with(
                 by_daa1.peak_abs_deflection_m,
                 by_two_step.peak_abs_deflection_m,
             );
-            let spread = Some((w_d - w_t).abs() / w_d.max(w_t));
+            let spread = Some(two_step::model_spread(w_d, w_t));
             if w_t > w_d {
                 (by_two_step, other, spread)
             } else {
@@ -54,7 +50,6 @@ pub(super) fn point_with(
             }
         }
     };
-    let system = &daa1;
     let stress = field.and_then(|field| {
         let max_judged = peaks.judged?.value;
         Some(PointStress {
@@ -64,20 +59,11 @@ pub(super) fn point_with(
         })
     });
     let w_max_over_h = summary.peak_abs_deflection_m / inputs.plate.thickness_m();
-    // The τ/T0 bound of the model that answered (Sec. 5.2.2); none in the band.
     let deflection_fails = match summary.peak_slope_rad {
         Some(slope) => slope > crate::model::membrane::MODERATE_ROTATION_LIMIT_RAD,
         None => w_max_over_h > SMALL_DEFLECTION_LIMIT,
     };
-    let invalid_reason = InvalidReason {
-        two_step_range: region == Region::TwoStep && tau_over_t0 >= TWO_STEP_MAX_DECAY_OVER_T0,
-        ..InvalidReason::of_bounds(
-            deflection_fails,
-            region == Region::Daa1 && tau_over_t0 < MIN_DECAY_OVER_T0,
-        )
-        .unwrap_or_default()
-    };
-    let invalid_reason = Some(invalid_reason).filter(|r| *r != InvalidReason::default());
+    let invalid_reason = InvalidReason::of_answer(deflection_fails, region, tau_over_t0);
     let far = crate::model::load::far_field::FarField::of(
         &inputs.constants,
         charge_mass_kg,
@@ -94,7 +80,7 @@ pub(super) fn point_with(
         shock_factor: shock_factor(charge_mass_kg, standoff_m),
         psi: inputs
             .fluid
-            .fsi_parameter(decay_time_s, system.areal_mass_kg_per_m2),
+            .fsi_parameter(decay_time_s, daa1.areal_mass_kg_per_m2),
         w_max_m: summary.peak_abs_deflection_m,
         t_max_s: summary.peak_time_s,
         w_max_over_h,

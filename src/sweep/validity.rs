@@ -45,6 +45,25 @@ impl InvalidReason {
         .some()
     }
 
+    /// The reason of a point answered by the model of `region` (Sec. 5.2.2): the deflection
+    /// bound, and τ/T0 outside that model's region (DAA1's `cavitation`, the two-step's
+    /// `two_step_range`; neither in the band).
+    pub fn of_answer(
+        deflection_fails: bool,
+        region: crate::model::two_step::Region,
+        tau_over_t0: f64,
+    ) -> Option<InvalidReason> {
+        use crate::model::two_step::Region;
+        let outside = !region.holds(tau_over_t0);
+        InvalidReason {
+            deflection: deflection_fails,
+            cavitation: outside && region == Region::Daa1,
+            two_step_range: outside && region == Region::TwoStep,
+            ..InvalidReason::default()
+        }
+        .some()
+    }
+
     /// The reason with the far-field bounds of `far` added.
     pub fn with_far_field(
         reason: Option<InvalidReason>,

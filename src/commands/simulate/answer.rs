@@ -47,7 +47,7 @@ fn lines(answer: &Answer) -> Vec<String> {
         ));
     }
     if let (Region::TwoStep, Some(r)) = (answer.region, answer.tau_over_t0)
-        && r >= TWO_STEP_MAX_DECAY_OVER_T0
+        && !Region::TwoStep.holds(r)
     {
         lines.push(format!(
             "warning: τ/T0 = {} is outside the two-step's region τ/T0 < {TWO_STEP_MAX_DECAY_OVER_T0} (Sec. 5.2.2); in DAA1's region τ/T0 ≥ 2.1 the paper finds \"all the results of analytical (two-step) approach are underestimated\"",

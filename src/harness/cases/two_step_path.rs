@@ -41,10 +41,11 @@ pub struct Load<'a> {
 ///   closed form), run by the exact integrator at Δt = `time_step_s` over the closed form's
 ///   window of 1.5 wet fundamental periods, against the closed-form peak deflection and strain
 ///   energy;
-/// - `by_region`: the answering model is the region's, and its peak that model's own: DAA1's
-///   is the case's DAA1 run (the same system and solver, equal to the last bit), the two-step's
-///   the run above; in the band the larger of the two (the exact scheme for both), and the
-///   spread between them against the paper's ±15 %.
+/// - `by_region` (the improved added mass of the case's DAA1): the answering model is the
+///   region's, and its peak that model's own: DAA1's is the case's DAA1 run (the same system and
+///   solver, equal to the last bit), the two-step's its own run of the same plate; in the band
+///   the larger of the two (the exact scheme for both), and the spread between them against the
+///   paper's ±15 %.
 pub fn checks(
     checks: &mut CheckList,
     group: &str,
@@ -64,14 +65,7 @@ pub fn checks(
         PER_DIRECTION,
         AddedMassModel::Greenspon,
     );
-    let two = Answer::of(
-        Approach::TwoStep,
-        water,
-        Some(plate),
-        &load.wave,
-        greenspon,
-        &exact,
-    )?;
+    let two = Answer::of(Approach::TwoStep, Some(plate), greenspon, &exact)?;
     let run = simulate(&two.system, &exact, &[])?;
     let sampling = "both sample the same sum (C2): the closed form on 20 000 points over 1.5 wet periods, the run on its Δt grid; a sampled maximum is low by ½|w''|(δ/2)², 1e-7 of the peak at these steps, so 1e-6 leaves a tenfold margin";
     let source = |what: &str| {
@@ -126,9 +120,7 @@ pub fn checks(
     };
     let a = Answer::of(
         Approach::ByRegion,
-        water,
         Some(plate),
-        &load.wave,
         improved.clone(),
         &run_solver,
     )?;
@@ -142,8 +134,7 @@ pub fn checks(
             )
         }
         (Region::TwoStep, ..) => {
-            let stage = a.stage.as_ref().expect("an exponential wave");
-            let free = crate::model::two_step::free_response(&improved, stage)
+            let (_, free) = crate::model::two_step::two_step_of(&improved)
                 .map_err(crate::simulate::SimulationError::from)?;
             (
                 simulate(&free, &run_solver, &[])?.peak_deflection().0,
