@@ -133,7 +133,7 @@ pub fn decay_warning(plate: &crate::model::plate::Plate, decay_time_s: f64) -> O
     let ratio = decay_time_s / plate.reference_period_t0_s();
     (ratio < crate::model::plate::MIN_DECAY_OVER_T0).then(|| {
         format!(
-            "τ/T0 = {} is below {} (τ = {} s, T0 = 1/(4 f0) = {} s): there the paper finds cavitation, which the plate model does not carry, starting to matter (Sec. 5.2.2, Fig. 10), so the result may be off",
+            "τ/T0 = {} is below {} (τ = {} s, T0 = 1/(4 f0) = {} s): there the paper finds cavitation, which the plate model does not carry, starting to matter (Sec. 5.2.2, Fig. 10), so the result may be off; solver.approach = \"by_region\" answers with the two-step approach of Appendix C below τ/T0 = 0.57 and with both models between",
             crate::numfmt::sig(ratio, 3),
             crate::model::plate::MIN_DECAY_OVER_T0,
             crate::numfmt::sig(decay_time_s, 4),
