@@ -230,9 +230,58 @@ fn two_step_against_daa1(h: &Harness) {
     }
 }
 
+/// Issue 46's membrane targets: one evaluation of the von Kármán restoring pressure g(W)
+/// (src/model/membrane) on the thin CFRP plate of Table 5 at 36 and 144 modes (grids of 13² and
+/// 25² points evaluated), at a deflection of every mode (W_k = 1 mm/(m·n)², no zero to skip),
+/// and 1000 large-deflection steps at 1 µs from rest (the linear exact step and its two kicks,
+/// which share one evaluation, the slope and the stiffening checks; the run's set-up included).
+fn membrane(h: &Harness) {
+    use undex_daa::model::daa1::ModalSystem;
+    use undex_daa::model::fluid::Fluid;
+    use undex_daa::model::fluid::added_mass::AddedMassModel;
+    use undex_daa::model::membrane::InplaneEdges;
+    let paper = undex_daa::paper::Paper::bundled().unwrap();
+    let plate = paper.cfrp_plate(
+        undex_daa::paper::THIN_SIDE_M,
+        undex_daa::model::readings::CfrpStacking::default(),
+    );
+    for per_direction in [6, 12] {
+        let sys = ModalSystem::plate(
+            Fluid::SEA_WATER,
+            undex_daa::paper::cfrp_exponential_wave(),
+            &plate,
+            per_direction,
+            AddedMassModel::Greenspon,
+        )
+        .with_membrane(&plate, InplaneEdges::Immovable)
+        .unwrap();
+        let membrane = sys.membrane.clone().unwrap();
+        let w: Vec<f64> = membrane
+            .modes()
+            .iter()
+            .map(|k| 1e-3 / ((k.m * k.n) as f64).powi(2))
+            .collect();
+        let modes = per_direction * per_direction;
+        let mut work = membrane.workspace();
+        let mut g = vec![0.0; w.len()];
+        h.bench(
+            &format!("membrane_restoring_pressure_{modes}_modes"),
+            || (),
+            |()| membrane.restoring_pressure_into(black_box(&w), &mut work, &mut g),
+        );
+        let solver = undex_daa::simulate::solver(Scheme::Exact, 1e-6, 1e-3);
+        h.bench(
+            &format!("membrane_run_1000_steps_{modes}_modes"),
+            || (),
+            |()| undex_daa::simulate::simulate(black_box(&sys), &solver, &[]).unwrap(),
+        );
+    }
+}
+
 fn main() {
     let h = Harness::from_args();
     two_step_against_daa1(&h);
+    membrane(&h);
     steps(&h);
     added_mass(&h);
     memory_sum(&h);

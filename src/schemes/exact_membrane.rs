@@ -65,8 +65,13 @@ pub struct ExactMembrane {
     half_step_s: f64,
     inverse_mass: f64,
     impedance: f64,
-    /// W and g(W) of the last evaluation (the kick ending a step starts the next).
-    cached: Option<(Vec<f64>, Vec<f64>)>,
+    /// W and g(W) of the last evaluation (the kick ending a step starts the next), once
+    /// there was one.
+    cached_w: Vec<f64>,
+    cached_g: Vec<f64>,
+    cached: bool,
+    /// The buffers of the membrane's evaluation, reused every step.
+    work: crate::model::membrane::Workspace,
     steps: u64,
     /// The power iteration's vector, kept between estimates.
     direction: Vec<f64>,
@@ -102,7 +107,10 @@ impl ExactMembrane {
             half_step_s: 0.5 * time_step_s,
             inverse_mass: 1.0 / system.areal_mass_kg_per_m2,
             impedance: system.fluid.impedance_pa_s_per_m(),
-            cached: None,
+            cached_w: vec![0.0; n],
+            cached_g: vec![0.0; n],
+            cached: false,
+            work: membrane.workspace(),
             steps: 0,
             direction: (0..n).map(|k| 1.0 / (1 + k) as f64).collect(),
             largest_phase_sq: 0.0,
@@ -132,32 +140,26 @@ impl ExactMembrane {
         self.linear.coefficients_finite()
     }
 
-    fn restoring(&mut self, w: &[f64]) -> &[f64] {
-        let fresh = match &self.cached {
-            Some((cw, _)) => cw.as_slice() != w,
-            None => true,
-        };
-        if fresh {
-            let g = self.membrane.restoring_pressure_pa(w);
-            self.cached = Some((w.to_vec(), g));
+    /// g(W) of the states' W, from the cache when the last evaluation was there.
+    fn evaluate_at(&mut self, w: &[f64]) {
+        if !(self.cached && self.cached_w.as_slice() == w) {
+            self.membrane
+                .restoring_pressure_into(w, &mut self.work, &mut self.cached_g);
+            self.cached_w.copy_from_slice(w);
+            self.cached = true;
         }
-        &self.cached.as_ref().expect("just set").1
     }
 
     /// The restoring pressure g(W) \[Pa\] of the last evaluation when it was at `w` (after a
     /// step, at its end state: the kick that ends it evaluates there).
     pub fn restoring_at(&self, w: &[f64]) -> Option<&[f64]> {
-        match &self.cached {
-            Some((cw, g)) if cw.as_slice() == w => Some(g),
-            _ => None,
-        }
+        (self.cached && self.cached_w.as_slice() == w).then_some(self.cached_g.as_slice())
     }
 
     fn kick(&mut self, st: &mut ModalStates) {
+        self.evaluate_at(&st.w_m);
         let (h, inv_ms, rc) = (self.half_step_s, self.inverse_mass, self.impedance);
-        let w = st.w_m.clone();
-        let g = self.restoring(&w);
-        for (k, gk) in g.iter().enumerate() {
+        for (k, gk) in self.cached_g.iter().enumerate() {
             let dv = h * gk * inv_ms;
             st.v_m_per_s[k] -= dv;
             st.p_pa[k] += rc * dv;

@@ -60,9 +60,10 @@ fn sample(system: &ModalSystem, st: &ModalStates, t_s: f64, membrane_pa: Option<
 }
 
 /// The strain energy of the states `st`: Σ e_k W_k² (½ xᵀKx over each mode's area with the
-/// rotations as states, x = (W, Ψx, Ψy)), plus the membrane's in large deflection \[J for a
-/// plate, J/m² for the rigid plate\].
-fn strain_energy(system: &ModalSystem, st: &ModalStates) -> f64 {
+/// rotations as states, x = (W, Ψx, Ψy)), plus the membrane's in large deflection (from its
+/// restoring pressure `membrane_pa` at `st` where given) \[J for a plate, J/m² for the rigid
+/// plate\].
+fn strain_energy(system: &ModalSystem, st: &ModalStates, membrane_pa: Option<&[f64]>) -> f64 {
     let bending: f64 = match &system.rotary {
         Some(r) => r
             .iter()
@@ -90,7 +91,10 @@ fn strain_energy(system: &ModalSystem, st: &ModalStates) -> f64 {
         + system
             .membrane
             .as_ref()
-            .map_or(0.0, |membrane| membrane.membrane_energy_j(&st.w_m))
+            .map_or(0.0, |membrane| match membrane_pa {
+                Some(g) => membrane.membrane_energy_from_restoring_j(&st.w_m, g),
+                None => membrane.membrane_energy_j(&st.w_m),
+            })
 }
 
 /// The first non-finite modal state, named, and its value.
@@ -174,12 +178,21 @@ where
         t_s: f64,
         membrane_pa: Option<&[f64]>,
     ) -> Result<Sample, SimulationError> {
+        // g(W) once, for the acceleration and the membrane energy, where the step has none.
+        let evaluated;
+        let membrane_pa = match (&self.system.membrane, membrane_pa) {
+            (Some(membrane), None) => {
+                evaluated = membrane.restoring_pressure_pa(&st.w_m);
+                Some(evaluated.as_slice())
+            }
+            (_, given) => given,
+        };
         let s = sample(self.system, st, t_s, membrane_pa);
         check_finite(&s)?;
         for (out, weights) in self.extra.iter_mut().zip(self.extra_probes) {
             *out = weights.iter().zip(&st.w_m).map(|(a, w)| a * w).sum();
         }
-        self.output(s, strain_energy(self.system, st), &st.w_m)
+        self.output(s, strain_energy(self.system, st, membrane_pa), &st.w_m)
     }
 
     /// An output sample already summed over the modes (the blocked loops), with its strain

@@ -39,6 +39,20 @@
 //! grid and the projection by the trapezoidal rule. With Kx = 2·m_max + 2 every sum is exact for
 //! the trigonometric polynomials involved (the projection's integrand has degree 4·m_max < 2Kx),
 //! so the grid adds no discretization error: the force is the Galerkin force of the modes.
+//!
+//! The cost (issue 46, measured by `cargo bench -- membrane` on the 2-core AVX-512 VM,
+//! 2026-12-25, the thin CFRP plate of Table 5 at 144 odd modes): 157 µs an evaluation on the
+//! full 49 × 49 grid with the hand-written column products, 35 µs on the folded 25 × 25 grid
+//! ([`Axis`]: the odd modes' fields are symmetric about the middle), 15 µs with nalgebra's
+//! products (matrixmultiply's blocked AVX-512 kernels) into buffers kept between steps
+//! ([`Workspace`]: no allocation per step). The 16 products of an evaluation do 1.6e5
+//! multiply–adds (3 curvature and 3 force fields, each a (grid × numbers)(numbers × grid)
+//! pair, the cosine transform's pair, the projection's pair), about 1e4 cycles at the 16 double
+//! FMAs a cycle of two 512-bit ports, 3.5 µs at 2.9 GHz: the evaluation takes about 4 times
+//! that bound, the products being small (12 to 25 rows, where packing and the edges of the
+//! kernels weigh). Fast cosine transforms do not pay at these sizes: one of the 49 points
+//! costs about 49·log₂ 96 ≈ 300 complex operations a line, no fewer than the dense product's
+//! 25·24 multiply–adds on the folded grid, at a worse use of the vector width.
 
 use crate::model::plate::basis::{Basis, Mode};
 use crate::model::plate::laminate::MembraneStiffness;
@@ -52,10 +66,11 @@ use std::f64::consts::PI;
 pub const MODERATE_ROTATION_LIMIT_RAD: f64 = 0.25;
 
 /// [`VonKarman::work_mode_steps`] of the odd modes M × M ([`crate::model::plate::basis::odd_modes`]),
-/// before the membrane is built: m_max = 2M − 1, so the grid has 4M + 1 points a side.
+/// before the membrane is built: m_max = 2M − 1, so the grid has 4M + 1 points a side, of
+/// which the 2M + 1 up to the middle are evaluated (the odd modes' fields are symmetric).
 pub fn work_mode_steps_of_odd_modes(per_direction: u32) -> f64 {
-    let points = (4 * per_direction + 1) as f64;
-    5.0 * points * points * (2 * per_direction) as f64
+    let points = (2 * per_direction + 1) as f64;
+    2.0 * points * points * (2 * per_direction) as f64
 }
 
 /// The in-plane condition of the edges.
@@ -181,33 +196,48 @@ pub struct VonKarman {
     weight_y: Vec<f64>,
 }
 
-/// a·b for the small dense matrices of the transforms: column by column (c_j = Σ_k a_k b_kj,
-/// contiguous columns, no packing), faster than the general product at these sizes (a few to
-/// a few dozen rows and columns), where packing dominates.
-fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
-    let (rows, inner, cols) = (a.nrows(), a.ncols(), b.ncols());
-    debug_assert_eq!(inner, b.nrows());
-    let mut c = DMatrix::zeros(rows, cols);
-    let (a, b) = (a.as_slice(), b.as_slice());
-    for (j, column) in c.as_mut_slice().chunks_exact_mut(rows).enumerate() {
-        for k in 0..inner {
-            let factor = b[k + j * inner];
-            if factor == 0.0 {
-                continue;
-            }
-            for (c, a) in column.iter_mut().zip(&a[k * rows..(k + 1) * rows]) {
-                *c += a * factor;
-            }
-        }
-    }
-    c
-}
-
 /// The K + 1 points i·L/K of a grid of K intervals over a length L.
 fn grid_points(length_m: f64, intervals: usize) -> Vec<f64> {
     (0..=intervals)
         .map(|i| length_m * i as f64 / intervals as f64)
         .collect()
+}
+
+/// One direction of the grid: K intervals, and the points evaluated with their trapezoidal
+/// weights (½ at the edges). When every mode number of the direction is odd, every field the
+/// membrane sums is symmetric about the middle (sin(mπx/a) is, m odd; cos(mπx/a) is
+/// antisymmetric and enters in products of two; the Airy terms cos(pπx/a), p even, are
+/// symmetric), so only the points 0..=K/2 are evaluated, each weight doubled but the middle's:
+/// the same sums, a quarter of the grid for the odd modes both ways (the paper's), at a change
+/// of rounding only.
+struct Axis {
+    intervals: usize,
+    weight: Vec<f64>,
+}
+
+impl Axis {
+    fn new(intervals: usize, numbers: &[u32]) -> Axis {
+        let full = |i: usize| if i == 0 || i == intervals { 0.5 } else { 1.0 };
+        let weight = if numbers.iter().all(|m| m % 2 == 1) && intervals.is_multiple_of(2) {
+            let middle = intervals / 2;
+            (0..=middle)
+                .map(|i| {
+                    if i == middle {
+                        full(i)
+                    } else {
+                        full(i) + full(intervals - i)
+                    }
+                })
+                .collect()
+        } else {
+            (0..=intervals).map(full).collect()
+        };
+        Axis { intervals, weight }
+    }
+
+    fn points(&self) -> usize {
+        self.weight.len()
+    }
 }
 
 /// Two membranes are the same when they are built from the same plate, modes and edges (the
@@ -223,6 +253,7 @@ impl PartialEq for VonKarman {
 }
 
 /// The modal derivative fields of one displacement w on the grid: w,xx, w,yy, w,xy.
+#[derive(Debug, Clone)]
 struct Curvatures {
     xx: DMatrix<f64>,
     yy: DMatrix<f64>,
@@ -260,28 +291,29 @@ impl VonKarman {
         let m_max = mx.last().copied().unwrap_or(1) as usize;
         let n_max = ny.last().copied().unwrap_or(1) as usize;
         let (kx, ky) = (2 * m_max + 2, 2 * n_max + 2);
-        // (numbers × grid) of factor(number)·f(number·πi/K).
-        let table = |numbers: &[u32], k: usize, f: fn(f64) -> f64, factor: &dyn Fn(f64) -> f64| {
-            DMatrix::from_fn(numbers.len(), k + 1, |r, i| {
+        let (axis_x, axis_y) = (Axis::new(kx, &mx), Axis::new(ky, &ny));
+        // (numbers × evaluated grid points) of factor(number)·f(number·πi/K)·weight(i).
+        let table = |numbers: &[u32],
+                     axis: &Axis,
+                     f: fn(f64) -> f64,
+                     factor: &dyn Fn(f64) -> f64,
+                     weighted: bool| {
+            DMatrix::from_fn(numbers.len(), axis.points(), |r, i| {
                 let number = numbers[r] as f64;
-                factor(number) * f(number * PI * i as f64 / k as f64)
+                let weight = if weighted { axis.weight[i] } else { 1.0 };
+                weight * factor(number) * f(number * PI * i as f64 / axis.intervals as f64)
             })
         };
         let (ka, kb) = (PI / a, PI / b);
         let px: Vec<u32> = (0..=m_max as u32).map(|p| 2 * p).collect();
         let qy: Vec<u32> = (0..=n_max as u32).map(|q| 2 * q).collect();
-        let trapezoid = |k: usize| -> Vec<f64> {
-            (0..=k)
-                .map(|i| if i == 0 || i == k { 0.5 } else { 1.0 })
-                .collect()
-        };
-        let (weight_x, weight_y) = (trapezoid(kx), trapezoid(ky));
         // f_p = (2/K) Σ'' f(x_i) cos(pπi/K) for 0 < p < K, (1/K) Σ'' for p = 0 (every p here
-        // is below K).
-        let dct = |numbers: &[u32], k: usize, w: &[f64]| {
-            DMatrix::from_fn(numbers.len(), k + 1, |r, i| {
-                let scale = if numbers[r] == 0 { 1.0 } else { 2.0 } / k as f64;
-                scale * w[i] * (numbers[r] as f64 * PI * i as f64 / k as f64).cos()
+        // is below K), Σ'' over the evaluated points with their (folded) trapezoidal weights.
+        let dct = |numbers: &[u32], axis: &Axis| {
+            let k = axis.intervals as f64;
+            DMatrix::from_fn(numbers.len(), axis.points(), |r, i| {
+                let scale = if numbers[r] == 0 { 1.0 } else { 2.0 } / k;
+                scale * axis.weight[i] * (numbers[r] as f64 * PI * i as f64 / k).cos()
             })
         };
         let c = &compliance;
@@ -302,25 +334,25 @@ impl VonKarman {
             length_y_m: b,
             kx,
             ky,
-            sin_x_a2: table(&mx, kx, f64::sin, &|m| -(m * ka).powi(2)).transpose(),
-            sin_x: table(&mx, kx, f64::sin, &|_| 1.0).transpose(),
-            cos_x_a: table(&mx, kx, f64::cos, &|m| m * ka).transpose(),
-            sin_y: table(&ny, ky, f64::sin, &|_| 1.0),
-            sin_y_b2: table(&ny, ky, f64::sin, &|n| -(n * kb).powi(2)),
-            cos_y_b: table(&ny, ky, f64::cos, &|n| n * kb),
+            sin_x_a2: table(&mx, &axis_x, f64::sin, &|m| -(m * ka).powi(2), false).transpose(),
+            sin_x: table(&mx, &axis_x, f64::sin, &|_| 1.0, false).transpose(),
+            cos_x_a: table(&mx, &axis_x, f64::cos, &|m| m * ka, false).transpose(),
+            sin_y: table(&ny, &axis_y, f64::sin, &|_| 1.0, false),
+            sin_y_b2: table(&ny, &axis_y, f64::sin, &|n| -(n * kb).powi(2), false),
+            cos_y_b: table(&ny, &axis_y, f64::cos, &|n| n * kb, false),
             grid: ForceTables::new(
                 (a, b),
                 (m_max, n_max),
-                &grid_points(a, kx),
-                &grid_points(b, ky),
+                &grid_points(a, kx)[..axis_x.points()],
+                &grid_points(b, ky)[..axis_y.points()],
             ),
-            dct_x: dct(&px, kx, &weight_x),
-            dct_y: dct(&qy, ky, &weight_y).transpose(),
-            project_x: table(&mx, kx, f64::sin, &|_| 1.0),
-            project_y: table(&ny, ky, f64::sin, &|_| 1.0).transpose(),
+            dct_x: dct(&px, &axis_x),
+            dct_y: dct(&qy, &axis_y).transpose(),
+            project_x: table(&mx, &axis_x, f64::sin, &|_| 1.0, true),
+            project_y: table(&ny, &axis_y, f64::sin, &|_| 1.0, true).transpose(),
             inverse_operator,
-            weight_x,
-            weight_y,
+            weight_x: axis_x.weight,
+            weight_y: axis_y.weight,
             mx,
             ny,
             place,
@@ -340,9 +372,10 @@ impl VonKarman {
         self.edges
     }
 
-    /// Grid points per direction (Kx + 1, Ky + 1).
+    /// Grid points evaluated per direction: Kx + 1 and Ky + 1, or Kx/2 + 1 and Ky/2 + 1 where
+    /// the direction's mode numbers are all odd (the fields are symmetric, [`Axis`]).
     pub fn grid_points(&self) -> (usize, usize) {
-        (self.kx + 1, self.ky + 1)
+        (self.weight_x.len(), self.weight_y.len())
     }
 
     fn alpha(&self, m: u32) -> f64 {
@@ -353,22 +386,73 @@ impl VonKarman {
         n as f64 * PI / self.length_y_m
     }
 
-    /// The amplitude matrix (distinct m × distinct n) of the modal vector `w`.
-    fn amplitude_matrix(&self, w: &[f64]) -> DMatrix<f64> {
-        let mut c = DMatrix::zeros(self.mx.len(), self.ny.len());
+    /// The buffers of one evaluation on this membrane's grid ([`Workspace`]).
+    pub fn workspace(&self) -> Workspace {
+        let (gx, gy) = self.grid_points();
+        let (m, n) = (self.mx.len(), self.ny.len());
+        let (p, q) = (self.dct_x.nrows(), self.dct_y.ncols());
+        let grid = || DMatrix::zeros(gx, gy);
+        Workspace {
+            amplitude: DMatrix::zeros(m, n),
+            modes_by_grid: DMatrix::zeros(m, gy),
+            curvatures: Curvatures {
+                xx: grid(),
+                yy: grid(),
+                xy: grid(),
+            },
+            integrand: grid(),
+            coefficients_by_grid: DMatrix::zeros(p, gy),
+            airy: DMatrix::zeros(p, q),
+            forces: MembraneForces {
+                nx_n_per_m: grid(),
+                ny_n_per_m: grid(),
+                nxy_n_per_m: grid(),
+                uniform_n_per_m: (0.0, 0.0),
+            },
+            modal: DMatrix::zeros(m, n),
+        }
+    }
+
+    /// The amplitude matrix (distinct m × distinct n) of the modal vector `w`, into `c`.
+    fn amplitude_matrix_into(&self, w: &[f64], c: &mut DMatrix<f64>) {
+        c.fill(0.0);
         for (k, &(r, s)) in self.place.iter().enumerate() {
             c[(r, s)] = w[k];
         }
+    }
+
+    /// The amplitude matrix (distinct m × distinct n) of the modal vector `w`.
+    fn amplitude_matrix(&self, w: &[f64]) -> DMatrix<f64> {
+        let mut c = DMatrix::zeros(self.mx.len(), self.ny.len());
+        self.amplitude_matrix_into(w, &mut c);
         c
     }
 
-    fn curvatures(&self, w: &[f64]) -> Curvatures {
-        let c = self.amplitude_matrix(w);
-        Curvatures {
-            xx: product(&self.sin_x_a2, &product(&c, &self.sin_y)),
-            yy: product(&self.sin_x, &product(&c, &self.sin_y_b2)),
-            xy: product(&self.cos_x_a, &product(&c, &self.cos_y_b)),
+    /// w,xx, w,yy, w,xy of the modal vector `w` on the grid, into `out` (`amplitude` and
+    /// `modes_by_grid`: buffers of the (m × n) and (m × grid y) products).
+    fn curvatures_into(
+        &self,
+        w: &[f64],
+        amplitude: &mut DMatrix<f64>,
+        modes_by_grid: &mut DMatrix<f64>,
+        out: &mut Curvatures,
+    ) {
+        self.amplitude_matrix_into(w, amplitude);
+        for (x_table, y_table, field) in [
+            (&self.sin_x_a2, &self.sin_y, &mut out.xx),
+            (&self.sin_x, &self.sin_y_b2, &mut out.yy),
+            (&self.cos_x_a, &self.cos_y_b, &mut out.xy),
+        ] {
+            modes_by_grid.gemm(1.0, amplitude, y_table, 0.0);
+            field.gemm(1.0, x_table, modes_by_grid, 0.0);
         }
+    }
+
+    fn curvatures(&self, w: &[f64]) -> Curvatures {
+        let mut work = self.workspace();
+        let (amplitude, by_grid) = (&mut work.amplitude, &mut work.modes_by_grid);
+        self.curvatures_into(w, amplitude, by_grid, &mut work.curvatures);
+        work.curvatures
     }
 
     /// ⟨½ w1,x w2,x⟩ and ⟨½ w1,y w2,y⟩, the plate means (the modes are orthogonal).
@@ -391,8 +475,60 @@ impl VonKarman {
         w1: &[f64],
         w2: &[f64],
     ) -> MembraneForces {
-        let (f, uniform) = self.airy(c1, c2, w1, w2);
-        self.grid.forces(&f, uniform)
+        let mut work = self.workspace();
+        let Workspace {
+            integrand,
+            coefficients_by_grid,
+            airy,
+            forces,
+            ..
+        } = &mut work;
+        let uniform = self.airy_into(c1, c2, w1, w2, integrand, coefficients_by_grid, airy);
+        self.grid
+            .forces_into(airy, uniform, coefficients_by_grid, forces);
+        work.forces
+    }
+
+    /// The Airy coefficients F_pq (even p × even q) of the symmetric bilinear form N(w1, w2)
+    /// into `f`, and its uniform forces (Nx0, Ny0); `rhs` and `coefficients_by_grid` are
+    /// buffers (grid, and even p × grid y).
+    fn airy_into(
+        &self,
+        c1: &Curvatures,
+        c2: &Curvatures,
+        w1: &[f64],
+        w2: &[f64],
+        rhs: &mut DMatrix<f64>,
+        coefficients_by_grid: &mut DMatrix<f64>,
+        f: &mut DMatrix<f64>,
+    ) -> (f64, f64) {
+        // R = ½(2 w1,xy w2,xy − w1,xx w2,yy − w2,xx w1,yy)
+        rhs.copy_from(&c1.xy);
+        rhs.component_mul_assign(&c2.xy);
+        for (((r, a), b), (c, d)) in rhs
+            .as_mut_slice()
+            .iter_mut()
+            .zip(c1.xx.as_slice())
+            .zip(c2.yy.as_slice())
+            .zip(c2.xx.as_slice().iter().zip(c1.yy.as_slice()))
+        {
+            *r -= 0.5 * (a * b + c * d);
+        }
+        coefficients_by_grid.gemm(1.0, &self.dct_x, rhs, 0.0);
+        f.gemm(1.0, coefficients_by_grid, &self.dct_y, 0.0);
+        f.component_mul_assign(&self.inverse_operator);
+        match self.edges {
+            InplaneEdges::Movable => (0.0, 0.0),
+            InplaneEdges::Immovable => {
+                let (ex, ey) = self.mean_slope_products(w1, w2);
+                let c = &self.compliance;
+                let det = c.a11_m_per_n * c.a22_m_per_n - c.a12_m_per_n * c.a12_m_per_n;
+                (
+                    (c.a22_m_per_n * ex - c.a12_m_per_n * ey) / det,
+                    (c.a11_m_per_n * ey - c.a12_m_per_n * ex) / det,
+                )
+            }
+        }
     }
 
     /// The Airy coefficients F_pq (even p × even q) and the uniform forces (Nx0, Ny0) of the
@@ -404,38 +540,32 @@ impl VonKarman {
         w1: &[f64],
         w2: &[f64],
     ) -> (DMatrix<f64>, (f64, f64)) {
-        // R = ½(2 w1,xy w2,xy − w1,xx w2,yy − w2,xx w1,yy)
-        let mut r = c1.xy.component_mul(&c2.xy);
-        for (((r, a), b), (c, d)) in r
-            .as_mut_slice()
-            .iter_mut()
-            .zip(c1.xx.as_slice())
-            .zip(c2.yy.as_slice())
-            .zip(c2.xx.as_slice().iter().zip(c1.yy.as_slice()))
-        {
-            *r -= 0.5 * (a * b + c * d);
-        }
-        let f =
-            product(&product(&self.dct_x, &r), &self.dct_y).component_mul(&self.inverse_operator);
-        let uniform = match self.edges {
-            InplaneEdges::Movable => (0.0, 0.0),
-            InplaneEdges::Immovable => {
-                let (ex, ey) = self.mean_slope_products(w1, w2);
-                let c = &self.compliance;
-                let det = c.a11_m_per_n * c.a22_m_per_n - c.a12_m_per_n * c.a12_m_per_n;
-                (
-                    (c.a22_m_per_n * ex - c.a12_m_per_n * ey) / det,
-                    (c.a11_m_per_n * ey - c.a12_m_per_n * ex) / det,
-                )
-            }
-        };
-        (f, uniform)
+        let mut work = self.workspace();
+        let Workspace {
+            integrand,
+            coefficients_by_grid,
+            airy,
+            ..
+        } = &mut work;
+        let uniform = self.airy_into(c1, c2, w1, w2, integrand, coefficients_by_grid, airy);
+        (work.airy, uniform)
     }
 
-    /// −(4/ab) ∫∫ (Nx w,xx + 2Nxy w,xy + Ny w,yy) ψ_k dA for every mode k \[Pa\].
-    fn projected(&self, n: &MembraneForces, c: &Curvatures) -> Vec<f64> {
-        let mut g = n.nx_n_per_m.component_mul(&c.xx);
-        for (((g, a), b), (d, e)) in g
+    /// −(4/ab) ∫∫ (Nx w,xx + 2Nxy w,xy + Ny w,yy) ψ_k dA for every mode k \[Pa\], into `out`
+    /// (`integrand`, `modes_by_grid` and `modal`: buffers of the grid, (m × grid y) and
+    /// (m × n)).
+    fn projected_into(
+        &self,
+        n: &MembraneForces,
+        c: &Curvatures,
+        integrand: &mut DMatrix<f64>,
+        modes_by_grid: &mut DMatrix<f64>,
+        modal: &mut DMatrix<f64>,
+        out: &mut [f64],
+    ) {
+        integrand.copy_from(&n.nx_n_per_m);
+        integrand.component_mul_assign(&c.xx);
+        for (((g, a), b), (d, e)) in integrand
             .as_mut_slice()
             .iter_mut()
             .zip(n.nxy_n_per_m.as_slice())
@@ -444,13 +574,27 @@ impl VonKarman {
         {
             *g += 2.0 * a * b + d * e;
         }
-        // The sines vanish at the edge points, so the trapezoidal sum is the plain sum.
-        let modal = product(&product(&self.project_x, &g), &self.project_y);
+        // The projection tables carry the trapezoidal weights (the sines vanish at the edges).
+        modes_by_grid.gemm(1.0, &self.project_x, integrand, 0.0);
+        modal.gemm(1.0, modes_by_grid, &self.project_y, 0.0);
         let scale = -4.0 / (self.kx * self.ky) as f64;
-        self.place
-            .iter()
-            .map(|&(r, s)| scale * modal[(r, s)])
-            .collect()
+        for (g, &(r, s)) in out.iter_mut().zip(&self.place) {
+            *g = scale * modal[(r, s)];
+        }
+    }
+
+    /// −(4/ab) ∫∫ (Nx w,xx + 2Nxy w,xy + Ny w,yy) ψ_k dA for every mode k \[Pa\].
+    fn projected(&self, n: &MembraneForces, c: &Curvatures) -> Vec<f64> {
+        let mut work = self.workspace();
+        let mut out = vec![0.0; self.modes.len()];
+        let Workspace {
+            integrand,
+            modes_by_grid,
+            modal,
+            ..
+        } = &mut work;
+        self.projected_into(n, c, integrand, modes_by_grid, modal, &mut out);
+        out
     }
 
     /// The membrane forces of the displacement with modal amplitudes `w_m` on the grid.
@@ -459,7 +603,8 @@ impl VonKarman {
         self.membrane_of(&c, &c, w_m, w_m)
     }
 
-    /// (Nx, Ny, Nxy) \[N/m\] at the plate centre (a/2, b/2), a point of the grid (Kx, Ky even).
+    /// (Nx, Ny, Nxy) \[N/m\] at the plate centre (a/2, b/2), a point of the grid (Kx, Ky even;
+    /// the last point evaluated where a direction is folded).
     pub fn centre_forces_n_per_m(&self, w_m: &[f64]) -> (f64, f64, f64) {
         let n = self.membrane_forces(w_m);
         let (i, j) = (self.kx / 2, self.ky / 2);
@@ -477,10 +622,62 @@ impl VonKarman {
 
     /// g_k(W) \[Pa\]: the membrane's restoring pressure on each mode.
     pub fn restoring_pressure_pa(&self, w_m: &[f64]) -> Vec<f64> {
-        let c = self.curvatures(w_m);
-        let n = self.membrane_of(&c, &c, w_m, w_m);
-        self.projected(&n, &c)
+        let mut g = vec![0.0; self.modes.len()];
+        self.restoring_pressure_into(w_m, &mut self.workspace(), &mut g);
+        g
     }
+
+    /// [`VonKarman::restoring_pressure_pa`] into `g_pa`, with the buffers of `work` (from
+    /// [`VonKarman::workspace`]): no allocation, so a run evaluates it every step.
+    pub fn restoring_pressure_into(&self, w_m: &[f64], work: &mut Workspace, g_pa: &mut [f64]) {
+        let Workspace {
+            amplitude,
+            modes_by_grid,
+            curvatures,
+            integrand,
+            coefficients_by_grid,
+            airy,
+            forces,
+            modal,
+        } = work;
+        self.curvatures_into(w_m, amplitude, modes_by_grid, curvatures);
+        let uniform = self.airy_into(
+            curvatures,
+            curvatures,
+            w_m,
+            w_m,
+            integrand,
+            coefficients_by_grid,
+            airy,
+        );
+        self.grid
+            .forces_into(airy, uniform, coefficients_by_grid, forces);
+        self.projected_into(forces, curvatures, integrand, modes_by_grid, modal, g_pa);
+    }
+
+    /// U_m \[J\] from the restoring pressure `g_pa` at `w_m`: U_m is homogeneous of degree 4 in
+    /// W (N is quadratic, the uniform part too), so Σ W_k ∂U_m/∂W_k = 4U_m (Euler) and, with
+    /// g_k = (4/ab) ∂U_m/∂W_k, U_m = (ab/16) Σ W_k g_k, the same as
+    /// [`VonKarman::membrane_energy_j`] to rounding at the cost of one product a mode.
+    pub fn membrane_energy_from_restoring_j(&self, w_m: &[f64], g_pa: &[f64]) -> f64 {
+        let work: f64 = w_m.iter().zip(g_pa).map(|(w, g)| w * g).sum();
+        self.area_m2() * work / 16.0
+    }
+}
+
+/// The buffers of one evaluation of the membrane ([`VonKarman::workspace`]): what
+/// [`VonKarman::restoring_pressure_into`] writes between the tables, kept by the caller so
+/// that a run allocates nothing per step.
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    amplitude: DMatrix<f64>,
+    modes_by_grid: DMatrix<f64>,
+    curvatures: Curvatures,
+    integrand: DMatrix<f64>,
+    coefficients_by_grid: DMatrix<f64>,
+    airy: DMatrix<f64>,
+    forces: MembraneForces,
+    modal: DMatrix<f64>,
 }
 
 mod static_response;

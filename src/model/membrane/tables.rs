@@ -1,7 +1,7 @@
 //! The membrane forces' synthesis tables at any points of the plate (the stresses' grid, the
 //! slope bound), and their use by [`VonKarman::forces_at`].
 
-use super::{MembraneForces, VonKarman, product};
+use super::{MembraneForces, VonKarman};
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -45,18 +45,43 @@ impl ForceTables {
         }
     }
 
-    pub(super) fn forces(&self, f: &DMatrix<f64>, (nx0, ny0): (f64, f64)) -> MembraneForces {
-        let mut nx = product(&self.cos_px, &product(f, &self.cos_qy_q2));
-        let mut ny = product(&self.cos_px_p2, &product(f, &self.cos_qy));
-        let nxy = product(&self.sin_px_p, &product(f, &self.sin_qy_q));
-        nx.add_scalar_mut(nx0);
-        ny.add_scalar_mut(ny0);
-        MembraneForces {
-            nx_n_per_m: nx,
-            ny_n_per_m: ny,
-            nxy_n_per_m: nxy,
-            uniform_n_per_m: (nx0, ny0),
+    pub(super) fn forces(&self, f: &DMatrix<f64>, uniform: (f64, f64)) -> MembraneForces {
+        let (points_x, points_y) = (self.cos_px.nrows(), self.cos_qy.ncols());
+        let grid = || DMatrix::zeros(points_x, points_y);
+        let mut out = MembraneForces {
+            nx_n_per_m: grid(),
+            ny_n_per_m: grid(),
+            nxy_n_per_m: grid(),
+            uniform_n_per_m: uniform,
+        };
+        self.forces_into(
+            f,
+            uniform,
+            &mut DMatrix::zeros(f.nrows(), points_y),
+            &mut out,
+        );
+        out
+    }
+
+    /// [`ForceTables::forces`] into `out`, with `f_by_y` a buffer of (even p × points y).
+    pub(super) fn forces_into(
+        &self,
+        f: &DMatrix<f64>,
+        (nx0, ny0): (f64, f64),
+        f_by_y: &mut DMatrix<f64>,
+        out: &mut MembraneForces,
+    ) {
+        for (x_table, y_table, field) in [
+            (&self.cos_px, &self.cos_qy_q2, &mut out.nx_n_per_m),
+            (&self.cos_px_p2, &self.cos_qy, &mut out.ny_n_per_m),
+            (&self.sin_px_p, &self.sin_qy_q, &mut out.nxy_n_per_m),
+        ] {
+            f_by_y.gemm(1.0, f, y_table, 0.0);
+            field.gemm(1.0, x_table, f_by_y, 0.0);
         }
+        out.nx_n_per_m.add_scalar_mut(nx0);
+        out.ny_n_per_m.add_scalar_mut(ny0);
+        out.uniform_n_per_m = (nx0, ny0);
     }
 }
 

@@ -1,7 +1,7 @@
 //! The membrane's tangent ∂g/∂W (Newton's method of the static solve, the stability bound of
 //! the splitting), its slope bounds and its energy.
 
-use super::{Curvatures, MembraneForces, VonKarman, product};
+use super::{Curvatures, MembraneForces, VonKarman};
 use nalgebra::{DMatrix, DVector};
 
 impl VonKarman {
@@ -62,19 +62,21 @@ impl VonKarman {
     /// `w_m` (the rotation of the moderate-rotation bound [`MODERATE_ROTATION_LIMIT_RAD`]).
     pub fn largest_slope_rad(&self, w_m: &[f64]) -> f64 {
         let c = self.amplitude_matrix(w_m);
-        let wx = product(&self.cos_x_a, &product(&c, &self.sin_y));
-        let wy = product(&self.sin_x, &product(&c, &self.cos_y_b));
+        let wx = &self.cos_x_a * (&c * &self.sin_y);
+        let wy = &self.sin_x * (&c * &self.cos_y_b);
         wx.iter()
             .zip(wy.iter())
             .fold(0.0f64, |s, (a, b)| s.max(a.hypot(*b)))
     }
 
     /// The work of one force evaluation in mode-steps (the unit of
-    /// [`crate::simulate::MAX_MODE_STEPS`]): measured 40 µs at 6 × 6 modes (a 25 × 25 grid) and
-    /// 200 µs at 12 × 12 (49 × 49) against about 1 ns per mode-step of the linear loops, about
-    /// 5 mode-steps per grid point and mode number.
+    /// [`crate::simulate::MAX_MODE_STEPS`]): about 2 mode-steps per grid point evaluated and
+    /// mode number. Measured (`cargo bench -- membrane`, 2026-12-25): 6.0 µs at 6 × 6 modes (13 ×
+    /// 13 points evaluated, 3 a point and number) and 15 µs at 12 × 12 (25 × 25, 1 a point
+    /// and number), against about 1 ns per mode-step of the linear loops.
     pub fn work_mode_steps(&self) -> f64 {
-        5.0 * ((self.kx + 1) * (self.ky + 1) * (self.mx.len() + self.ny.len())) as f64
+        let (x, y) = self.grid_points();
+        2.0 * (x * y * (self.mx.len() + self.ny.len())) as f64
     }
 
     /// U_m = ½ ∫∫ Nᵀ a N dA \[J\], the membrane strain energy of the displacement `w_m`.
@@ -82,8 +84,8 @@ impl VonKarman {
         let n = self.membrane_forces(w_m);
         let c = &self.compliance;
         let mut sum = 0.0;
-        for i in 0..=self.kx {
-            for j in 0..=self.ky {
+        for i in 0..self.weight_x.len() {
+            for j in 0..self.weight_y.len() {
                 let (x, y, s) = (
                     n.nx_n_per_m[(i, j)],
                     n.ny_n_per_m[(i, j)],

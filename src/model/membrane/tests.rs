@@ -116,13 +116,6 @@ fn the_tangent_is_the_derivative_of_the_restoring_pressure() {
 }
 
 #[test]
-fn the_small_product_is_the_matrix_product() {
-    let a = DMatrix::from_fn(5, 3, |i, j| (i as f64 - 1.5) * (j as f64 + 0.5));
-    let b = DMatrix::from_fn(3, 4, |i, j| (i * 4 + j) as f64 - 2.0);
-    assert_eq!(product(&a, &b), &a * &b);
-}
-
-#[test]
 fn the_tangent_times_a_vector_is_the_tangent_matrix_times_it() {
     let modes = odd_modes(3);
     let vk = VonKarman::new(&basis(0.5, 0.35), &cfrp(), &modes, InplaneEdges::Movable).unwrap();
@@ -274,5 +267,68 @@ fn the_small_load_limit_is_linear_and_the_membrane_stiffens() {
         let large = static_response(&vk, &stiffness, &load(q_large)).unwrap();
         let ratio = centre(&large.w_m) / linear(q_large);
         assert!(ratio < 0.8, "{}: w_NL/w_L = {ratio}", edges.name());
+    }
+}
+
+/// The folded grid ([`Axis`]: odd mode numbers, half the points a direction) gives the sums of
+/// the full grid: the same modes with one even mode of zero amplitude added (which keeps the
+/// full grid in its direction) have the same restoring pressure, energy and slope to rounding.
+#[test]
+fn the_folded_grid_is_the_full_grid() {
+    let odd = odd_modes(4);
+    let w = amplitudes(odd.len(), 11);
+    let folded = VonKarman::new(&basis(0.5, 0.35), &cfrp(), &odd, InplaneEdges::Immovable).unwrap();
+    assert_eq!(folded.grid_points(), (9, 9));
+    for extra in [
+        Mode { m: 2, n: 1 },
+        Mode { m: 1, n: 2 },
+        Mode { m: 2, n: 2 },
+    ] {
+        let mut modes = odd.clone();
+        modes.push(extra);
+        let full =
+            VonKarman::new(&basis(0.5, 0.35), &cfrp(), &modes, InplaneEdges::Immovable).unwrap();
+        assert!(full.grid_points().0 * full.grid_points().1 > 81);
+        let mut w_full = w.clone();
+        w_full.push(0.0);
+        let (g, g_full) = (
+            folded.restoring_pressure_pa(&w),
+            full.restoring_pressure_pa(&w_full),
+        );
+        let scale = g.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        for (a, b) in g.iter().zip(&g_full) {
+            assert!(
+                (a - b).abs() <= 1e-12 * scale,
+                "{a} against {b} ({extra:?})"
+            );
+        }
+        crate::assert_rel!(
+            folded.membrane_energy_j(&w),
+            full.membrane_energy_j(&w_full),
+            1e-12
+        );
+        crate::assert_rel!(
+            folded.largest_slope_rad(&w),
+            full.largest_slope_rad(&w_full),
+            1e-12
+        );
+    }
+}
+
+/// The work estimate before the membrane is built is the built membrane's.
+#[test]
+fn the_work_of_the_odd_modes_is_known_before_the_build() {
+    for per_direction in [1, 3, 6, 12] {
+        let vk = VonKarman::new(
+            &basis(0.5, 0.35),
+            &cfrp(),
+            &odd_modes(per_direction),
+            InplaneEdges::Immovable,
+        )
+        .unwrap();
+        assert_eq!(
+            vk.work_mode_steps(),
+            work_mode_steps_of_odd_modes(per_direction)
+        );
     }
 }
