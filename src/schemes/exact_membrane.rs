@@ -71,7 +71,7 @@ pub struct ExactMembrane {
     cached_g: Vec<f64>,
     cached: bool,
     /// The buffers of the membrane's evaluation, reused every step.
-    work: crate::model::membrane::Workspace,
+    work: Box<crate::model::membrane::Workspace>,
     steps: u64,
     /// The power iteration's vector, kept between estimates.
     direction: Vec<f64>,
@@ -110,7 +110,7 @@ impl ExactMembrane {
             cached_w: vec![0.0; n],
             cached_g: vec![0.0; n],
             cached: false,
-            work: membrane.workspace(),
+            work: Box::new(membrane.workspace()),
             steps: 0,
             direction: (0..n).map(|k| 1.0 / (1 + k) as f64).collect(),
             largest_phase_sq: 0.0,

@@ -400,9 +400,11 @@ impl VonKarman {
                 yy: grid(),
                 xy: grid(),
             },
-            integrand: grid(),
-            coefficients_by_grid: DMatrix::zeros(p, gy),
-            airy: DMatrix::zeros(p, q),
+            transform: Transform {
+                integrand: grid(),
+                coefficients_by_grid: DMatrix::zeros(p, gy),
+                airy: DMatrix::zeros(p, q),
+            },
             forces: MembraneForces {
                 nx_n_per_m: grid(),
                 ny_n_per_m: grid(),
@@ -476,32 +478,32 @@ impl VonKarman {
         w2: &[f64],
     ) -> MembraneForces {
         let mut work = self.workspace();
-        let Workspace {
-            integrand,
-            coefficients_by_grid,
-            airy,
-            forces,
-            ..
-        } = &mut work;
-        let uniform = self.airy_into(c1, c2, w1, w2, integrand, coefficients_by_grid, airy);
-        self.grid
-            .forces_into(airy, uniform, coefficients_by_grid, forces);
+        let t = &mut work.transform;
+        let uniform = self.airy_into(c1, c2, w1, w2, t);
+        self.grid.forces_into(
+            &t.airy,
+            uniform,
+            &mut t.coefficients_by_grid,
+            &mut work.forces,
+        );
         work.forces
     }
 
     /// The Airy coefficients F_pq (even p × even q) of the symmetric bilinear form N(w1, w2)
-    /// into `f`, and its uniform forces (Nx0, Ny0); `rhs` and `coefficients_by_grid` are
-    /// buffers (grid, and even p × grid y).
+    /// into `t.airy`, and its uniform forces (Nx0, Ny0).
     fn airy_into(
         &self,
         c1: &Curvatures,
         c2: &Curvatures,
         w1: &[f64],
         w2: &[f64],
-        rhs: &mut DMatrix<f64>,
-        coefficients_by_grid: &mut DMatrix<f64>,
-        f: &mut DMatrix<f64>,
+        t: &mut Transform,
     ) -> (f64, f64) {
+        let Transform {
+            integrand: rhs,
+            coefficients_by_grid,
+            airy: f,
+        } = t;
         // R = ½(2 w1,xy w2,xy − w1,xx w2,yy − w2,xx w1,yy)
         rhs.copy_from(&c1.xy);
         rhs.component_mul_assign(&c2.xy);
@@ -541,14 +543,8 @@ impl VonKarman {
         w2: &[f64],
     ) -> (DMatrix<f64>, (f64, f64)) {
         let mut work = self.workspace();
-        let Workspace {
-            integrand,
-            coefficients_by_grid,
-            airy,
-            ..
-        } = &mut work;
-        let uniform = self.airy_into(c1, c2, w1, w2, integrand, coefficients_by_grid, airy);
-        (work.airy, uniform)
+        let uniform = self.airy_into(c1, c2, w1, w2, &mut work.transform);
+        (work.transform.airy, uniform)
     }
 
     /// −(4/ab) ∫∫ (Nx w,xx + 2Nxy w,xy + Ny w,yy) ψ_k dA for every mode k \[Pa\], into `out`
@@ -588,11 +584,12 @@ impl VonKarman {
         let mut work = self.workspace();
         let mut out = vec![0.0; self.modes.len()];
         let Workspace {
-            integrand,
+            transform,
             modes_by_grid,
             modal,
             ..
         } = &mut work;
+        let integrand = &mut transform.integrand;
         self.projected_into(n, c, integrand, modes_by_grid, modal, &mut out);
         out
     }
@@ -634,24 +631,15 @@ impl VonKarman {
             amplitude,
             modes_by_grid,
             curvatures,
-            integrand,
-            coefficients_by_grid,
-            airy,
+            transform: t,
             forces,
             modal,
         } = work;
         self.curvatures_into(w_m, amplitude, modes_by_grid, curvatures);
-        let uniform = self.airy_into(
-            curvatures,
-            curvatures,
-            w_m,
-            w_m,
-            integrand,
-            coefficients_by_grid,
-            airy,
-        );
+        let uniform = self.airy_into(curvatures, curvatures, w_m, w_m, t);
         self.grid
-            .forces_into(airy, uniform, coefficients_by_grid, forces);
+            .forces_into(&t.airy, uniform, &mut t.coefficients_by_grid, forces);
+        let integrand = &mut t.integrand;
         self.projected_into(forces, curvatures, integrand, modes_by_grid, modal, g_pa);
     }
 
@@ -673,11 +661,18 @@ pub struct Workspace {
     amplitude: DMatrix<f64>,
     modes_by_grid: DMatrix<f64>,
     curvatures: Curvatures,
+    transform: Transform,
+    forces: MembraneForces,
+    modal: DMatrix<f64>,
+}
+
+/// The buffers of the compatibility solve: R (then the projection's integrand) on the grid,
+/// its cosine transform along x (even p × grid y), the Airy coefficients F (even p × even q).
+#[derive(Debug, Clone)]
+struct Transform {
     integrand: DMatrix<f64>,
     coefficients_by_grid: DMatrix<f64>,
     airy: DMatrix<f64>,
-    forces: MembraneForces,
-    modal: DMatrix<f64>,
 }
 
 mod static_response;
