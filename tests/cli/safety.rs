@@ -1391,7 +1391,7 @@ fn the_work_cap_counts_the_stresses_and_the_membrane() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     // Large deflection: the formula's product is the estimate.
     let large =
-        example("thin_steel_large_deflection.toml").replace("duration = ", "duration = 10 #");
+        example("thin_steel_large_deflection.toml").replace("duration = ", "duration = 100 #");
     let path = write(dir.path(), "large.toml", &large);
     let o = bin().arg("simulate").arg(&path).output().unwrap();
     let err = stderr(&o);

@@ -70,7 +70,7 @@ pub const MODERATE_ROTATION_LIMIT_RAD: f64 = 0.25;
 /// which the 2M + 1 up to the middle are evaluated (the odd modes' fields are symmetric).
 pub fn work_mode_steps_of_odd_modes(per_direction: u32) -> f64 {
     let points = (2 * per_direction + 1) as f64;
-    2.0 * points * points * (2 * per_direction) as f64
+    3.0 * points * points * (2 * per_direction) as f64
 }
 
 /// The in-plane condition of the edges.

@@ -69,14 +69,15 @@ impl VonKarman {
             .fold(0.0f64, |s, (a, b)| s.max(a.hypot(*b)))
     }
 
-    /// The work of one force evaluation in mode-steps (the unit of
-    /// [`crate::simulate::MAX_MODE_STEPS`]): about 2 mode-steps per grid point evaluated and
-    /// mode number. Measured (`cargo bench -- membrane`, 2026-12-25): 6.0 µs at 6 × 6 modes (13 ×
-    /// 13 points evaluated, 3 a point and number) and 15 µs at 12 × 12 (25 × 25, 1 a point
-    /// and number), against about 1 ns per mode-step of the linear loops.
+    /// The membrane's work in one step, in mode-steps (the unit of
+    /// [`crate::simulate::MAX_MODE_STEPS`]): 3 per grid point evaluated and mode number, for
+    /// its force evaluation, the slope and the stiffening checks. Measured (`cargo bench --
+    /// membrane`, 2026-12-25): one evaluation takes 6.0 µs at 6 × 6 modes (13 × 13 points
+    /// evaluated) and 15 µs at 12 × 12 (25 × 25), a whole step 9.7 µs and 27 µs, against the
+    /// estimate's 6.1e3 and 4.5e4 mode-steps at about 1 ns each of the linear loops.
     pub fn work_mode_steps(&self) -> f64 {
         let (x, y) = self.grid_points();
-        2.0 * (x * y * (self.mx.len() + self.ny.len())) as f64
+        3.0 * (x * y * (self.mx.len() + self.ny.len())) as f64
     }
 
     /// U_m = ½ ∫∫ Nᵀ a N dA \[J\], the membrane strain energy of the displacement `w_m`.
