@@ -123,6 +123,7 @@ fn steps(h: &Harness) {
         output_every: 10,
         exact_output_interval: true,
         tolerance: undex_daa::simulate::accuracy::DEFAULT_TOLERANCE,
+        time_step_auto: false,
     };
     h.bench(
         "nsfd_run_0.5ms_144_modes",

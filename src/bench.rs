@@ -213,6 +213,7 @@ pub fn measure(problem: &Problem, c: Configuration) -> Result<TimingRow, Simulat
     let solver = Solver {
         exact_output_interval: outputs == Outputs::SparseAtOutputInterval,
         tolerance: crate::simulate::accuracy::DEFAULT_TOLERANCE,
+        time_step_auto: false,
         scheme,
         time_step_s,
         duration_s,

@@ -55,6 +55,46 @@ pub fn simulate(
         simulate::answer::Answer::of(s.approach, plate, s.system(wave, structure)?, &solver)
             .map_err(named)?;
     let system = &answer.system;
+    // solver.time_step = "auto": the step chosen for solver.tolerance before anything is
+    // written (simulate::auto_step), on the peak |w| and with --stresses the peak stress too.
+    let (solver, auto_line) = if solver.time_step_auto {
+        let cancel = Some(crate::files::interrupt::flag());
+        let chosen = simulate::auto_step::choose(system, &solver, |trial| {
+            if !stresses {
+                return simulate::auto_step::peak_deflection(system, trial, cancel);
+            }
+            let mut judge = super::stress_output::StressOutput::of(&s, structure, system)
+                .map_err(|e| simulate::SimulationError::StressSetup(e.to_string()))?;
+            let control = RunControl {
+                cancel,
+                states: true,
+                threads: 1,
+                ..RunControl::default()
+            };
+            let every_step = simulate::Solver {
+                output_every: 1,
+                ..*trial
+            };
+            let mut peak = simulate::auto_step::PeakSample::default();
+            let summary = simulate::run(system, &every_step, &[], control, |row, _, w_m| {
+                peak.observe(row);
+                judge.observe(row.t_s, w_m, None);
+                Ok(())
+            })?;
+            Ok(simulate::auto_step::Trial {
+                peaks: vec![
+                    summary.peak_abs_deflection_m,
+                    judge.peaks.judged.map_or(0.0, |p| p.value),
+                ],
+                sampling_error_m: peak.sampling_error_m(),
+            })
+        })
+        .map_err(named)?;
+        let line = chosen.summary_line(solver.tolerance);
+        (chosen.solver(&solver), Some(line))
+    } else {
+        (solver, None)
+    };
     let mut stress_output = if stresses {
         Some(super::stress_output::StressOutput::of(
             &s, structure, system,
@@ -183,7 +223,16 @@ pub fn simulate(
     for line in summary_lines(&s, &wave, system.areal_mass_kg_per_m2, plate, &peak, &notes) {
         console.say(&line);
     }
-    console.say(&accuracy.summary_line(solver.tolerance));
+    match &auto_line {
+        Some(line) => console.say(line),
+        // The exact scheme's linear part has no step error, but the membrane's splitting has.
+        None if system.membrane.is_some() => console.say(&format!(
+            "accuracy: the linear part is exact at any step, the membrane's splitting (Strang, second order in Δt) is not: its error at solver.time_step = {} s is not estimated; solver.time_step = \"auto\" chooses the step for solver.tolerance = {}",
+            sig(solver.time_step_s, 4),
+            simulate::accuracy::percent(solver.tolerance)
+        )),
+        None => console.say(&accuracy.summary_line(solver.tolerance)),
+    }
     if let Some(o) = &stress_output {
         for line in o.summary_lines() {
             console.say(&line);

@@ -68,6 +68,9 @@ pub fn check_run_with<'a>(
     solver: &'a Solver,
     observer: Option<ObserverWork>,
 ) -> Result<CheckedRun<'a>, SimulationError> {
+    if solver.time_step_auto {
+        return Err(SimulationError::StepNotChosen);
+    }
     if !time_step_fits(solver.time_step_s, solver.duration_s) {
         return Err(SimulationError::BadTimeStep {
             time_step_s: solver.time_step_s,

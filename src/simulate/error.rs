@@ -85,6 +85,17 @@ pub enum SimulationError {
     NonFinite(#[from] crate::model::daa1::NonFinite),
     #[error(transparent)]
     Membrane(#[from] crate::model::membrane::MembraneError),
+    #[error(transparent)]
+    NoStep(#[from] super::auto_step::NoStep),
+    /// A solver with `time_step = "auto"` handed to a run before its step was chosen (a
+    /// programming error: [`super::auto_step::choose`] gives the run's solver).
+    #[error(
+        "solver.time_step = \"auto\" reached a run before its step was chosen; this command does not choose the step yet: give solver.time_step in seconds"
+    )]
+    StepNotChosen,
+    /// The stresses of a candidate step of `time_step = "auto"` could not be set up.
+    #[error("{0}")]
+    StressSetup(String),
     /// The two-step's stage II cannot be written from this system ([`crate::model::two_step`]).
     #[error(transparent)]
     TwoStep(#[from] crate::model::two_step::TwoStepError),

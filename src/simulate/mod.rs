@@ -24,6 +24,10 @@ pub struct Solver {
     /// explicit scheme (NSFD, RK4) may carry, estimated before the run against the exact
     /// propagator on the same steps ([`accuracy`]); default [`accuracy::DEFAULT_TOLERANCE`].
     pub tolerance: f64,
+    /// `solver.time_step = "auto"`: `time_step_s` is then the output interval, the largest
+    /// candidate, and the step is chosen by [`auto_step::choose`] before the run ([`run`]
+    /// refuses a solver whose step is still to be chosen).
+    pub time_step_auto: bool,
 }
 
 /// One output sample at the probe point.
@@ -197,6 +201,7 @@ where
 
 pub mod accuracy;
 pub mod answer;
+pub mod auto_step;
 mod blocked;
 mod check;
 mod csv;
@@ -286,5 +291,6 @@ pub fn solver(scheme: Scheme, time_step_s: f64, duration_s: f64) -> Solver {
         output_every: 1,
         exact_output_interval: true,
         tolerance: accuracy::DEFAULT_TOLERANCE,
+        time_step_auto: false,
     }
 }

@@ -89,6 +89,7 @@ fn solver(dt: f64, duration: f64, cavitation: bool) -> Solver {
         output_every: 10,
         exact_output_interval: true,
         tolerance: undex_daa::simulate::accuracy::DEFAULT_TOLERANCE,
+        time_step_auto: false,
     }
 }
 
