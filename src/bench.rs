@@ -301,9 +301,10 @@ pub fn measure(problem: &Problem, c: Configuration) -> Result<TimingRow, Simulat
     })
 }
 
-/// One timed step of the exact added mass (issue 10) on the thick CFRP plate's 144 modes.
+/// One timed part of a workload: a step of the exact added mass (issue 10) on the thick CFRP
+/// plate's 144 modes, or of large deflection (issue 46) on the thin one's.
 #[derive(Debug, Clone, PartialEq)]
-pub struct AddedMassTiming {
+pub struct PartTiming {
     pub what: &'static str,
     /// Median wall time \[s\].
     pub wall_s: f64,
@@ -311,7 +312,7 @@ pub struct AddedMassTiming {
 
 /// The exact added mass of the thick CFRP plate (144 modes): the modal matrix, the coupled wet
 /// modes, and the coupled integrator's matrix exponential at Δt = 1 µs with its cost per step.
-fn time_exact_added_mass(paper: &Paper, repeats: usize) -> Vec<AddedMassTiming> {
+fn time_exact_added_mass(paper: &Paper, repeats: usize) -> Vec<PartTiming> {
     use crate::model::fluid::added_mass::AddedMassModel;
     use crate::model::fluid::rayleigh::modal_added_mass;
     use crate::model::fluid::wet_modes::wet_modes_with;
@@ -366,23 +367,112 @@ fn time_exact_added_mass(paper: &Paper, repeats: usize) -> Vec<AddedMassTiming> 
         std::hint::black_box(st);
     }) - setup_s;
     vec![
-        AddedMassTiming {
+        PartTiming {
             what: "modal added-mass matrix, 144 modes (three grids, Richardson)",
             wall_s: matrix_s,
         },
-        AddedMassTiming {
+        PartTiming {
             what: "coupled wet modes, 144 modes (generalized symmetric eigenproblem)",
             wall_s: wet_s,
         },
-        AddedMassTiming {
+        PartTiming {
             what: "coupled exact integrator: matrix exponential, 433 × 433, Δt = 1 µs",
             wall_s: setup_s,
         },
-        AddedMassTiming {
+        PartTiming {
             what: "coupled exact integrator: one step (dense 432 × 433 product)",
             wall_s: step_s / steps as f64,
         },
     ]
+}
+
+/// Large deflection (issue 46) on the thin CFRP plate of Table 5 (144 modes, immovable edges,
+/// the Table 5 load for 8 ms): one evaluation of the membrane's restoring pressure (at the state
+/// of the run's peak), one step at Δt = 1 µs (the linear exact step, the kicks, the slope and
+/// stiffening checks, no output), and the whole `time_step = "auto"` choice with its run.
+fn time_large_deflection(paper: &Paper, repeats: usize) -> Result<Vec<PartTiming>, BenchError> {
+    use crate::model::membrane::InplaneEdges;
+    let plate = paper.cfrp_plate(
+        paper::THIN_SIDE_M,
+        crate::model::readings::CfrpStacking::default(),
+    );
+    let w = paper.table5_workload("thin_cfrp")?;
+    let system = paper
+        .table5_system(w)
+        .with_membrane(&plate, InplaneEdges::Immovable)
+        .map_err(SimulationError::from)?;
+    let membrane = system.membrane.clone().expect("just built");
+    let median = |f: &mut dyn FnMut()| {
+        let times: Vec<f64> = (0..repeats.max(1))
+            .map(|_| {
+                let t = Instant::now();
+                f();
+                t.elapsed().as_secs_f64()
+            })
+            .collect();
+        median(&times)
+    };
+    // The state of the peak, from a run to it.
+    let mut stepper = Stepper::new(Scheme::Exact, &system, 1e-6);
+    let mut st = ModalStates::initial(&system);
+    for n in 0..2458 {
+        stepper.step(&system, &mut st, n as f64 * 1e-6);
+    }
+    let mut work = membrane.workspace();
+    let mut g = vec![0.0; st.w_m.len()];
+    let evaluations = 200;
+    let evaluation_s = median(&mut || {
+        for _ in 0..evaluations {
+            membrane.restoring_pressure_into(std::hint::black_box(&st.w_m), &mut work, &mut g);
+        }
+    }) / evaluations as f64;
+    let steps = 1000;
+    let step_s = median(&mut || {
+        let mut stepper = Stepper::new(Scheme::Exact, &system, 1e-6);
+        let mut st = st.clone();
+        for n in 0..steps {
+            stepper.step(&system, &mut st, n as f64 * 1e-6);
+        }
+        std::hint::black_box(st);
+    }) / steps as f64;
+    let template = Solver {
+        time_step_s: w.termination_s / 1000.0,
+        time_step_auto: true,
+        ..crate::simulate::solver(Scheme::Exact, 1e-6, w.termination_s)
+    };
+    let mut chosen = None;
+    let auto_s = median(&mut || {
+        let choice = crate::simulate::auto_step::choose(&system, &template, |s| {
+            crate::simulate::auto_step::peak_deflection(&system, s, None)
+        })
+        .expect("the thin CFRP plate has a step within 1 %");
+        let solver = choice.solver(&template);
+        std::hint::black_box(crate::simulate::simulate(&system, &solver, &[]).expect("runs"));
+        chosen = Some(choice);
+    });
+    let chosen = chosen.expect("timed at least once");
+    let auto_what: &'static str = Box::leak(
+        format!(
+            "thin CFRP, 8 ms, time_step = \"auto\": the choice ({} runs, Δt = {} s) and the run with output every 8 µs",
+            chosen.runs,
+            crate::numfmt::sig(chosen.time_step_s, 3)
+        )
+        .into_boxed_str(),
+    );
+    Ok(vec![
+        PartTiming {
+            what: "membrane restoring pressure g(W), 144 modes (25 × 25 grid points evaluated)",
+            wall_s: evaluation_s,
+        },
+        PartTiming {
+            what: "one large-deflection step at Δt = 1 µs, 144 modes (linear exact step, kicks, slope and stiffening checks)",
+            wall_s: step_s,
+        },
+        PartTiming {
+            what: auto_what,
+            wall_s: auto_s,
+        },
+    ])
 }
 
 /// Everything `bench` measures.
@@ -394,7 +484,9 @@ pub struct BenchResults {
     /// Output at every step, so the peak is resolved at the scheme's own step.
     pub work_precision: Vec<TimingRow>,
     /// The exact added mass of the thick CFRP plate.
-    pub added_mass: Vec<AddedMassTiming>,
+    pub added_mass: Vec<PartTiming>,
+    /// Large deflection on the thin CFRP plate ([`time_large_deflection`]).
+    pub large_deflection: Vec<PartTiming>,
     /// The machine's CPU ([`cpu_name`]).
     pub cpu: String,
     /// The clock the timings ran at \[Hz\], measured after them ([`effective_clock_hz`]);
@@ -464,8 +556,9 @@ pub enum BenchError {
     Run(#[from] SimulationError),
 }
 
-/// Timings in all: 3 per Table 5 workload, 13 work-precision runs and the exact added mass.
-pub const MEASUREMENTS: usize = 2 * 4 + 13 + 1;
+/// Timings in all: 4 per Table 5 workload, 13 work-precision runs, the exact added mass and
+/// large deflection.
+pub const MEASUREMENTS: usize = 2 * 4 + 13 + 1 + 1;
 
 /// Run every timing; `progress(done)` is called after each of the [`MEASUREMENTS`].
 pub fn run(
@@ -591,10 +684,13 @@ pub fn run(
     }
     let added_mass = time_exact_added_mass(paper, repeats);
     tick();
+    let large_deflection = time_large_deflection(paper, repeats)?;
+    tick();
     Ok(BenchResults {
         table5,
         work_precision: wp,
         added_mass,
+        large_deflection,
         cpu: cpu_name(),
         clock_hz: effective_clock_hz(),
         workloads: paper.table5.clone(),

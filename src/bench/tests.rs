@@ -21,9 +21,13 @@ fn the_timing_report_names_the_cpu_and_the_threads() {
     let b = BenchResults {
         table5: Vec::new(),
         work_precision: Vec::new(),
-        added_mass: vec![AddedMassTiming {
+        added_mass: vec![PartTiming {
             what: "modal added-mass matrix",
             wall_s: 0.25,
+        }],
+        large_deflection: vec![PartTiming {
+            what: "membrane restoring pressure",
+            wall_s: 15e-6,
         }],
         cpu: "Test CPU @ 1 GHz".into(),
         clock_hz: None,

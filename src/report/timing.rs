@@ -198,6 +198,12 @@ pub fn timing_markdown(b: &BenchResults) -> String {
     for a in &b.added_mass {
         md.push_str(&format!("| {} | {} |\n", a.what, sig(a.wall_s * 1e3, 3)));
     }
+    md.push_str(
+        "\n## Large deflection (thin CFRP, 144 modes, immovable edges)\n\n| part | wall [ms] |\n|---|---|\n",
+    );
+    for a in &b.large_deflection {
+        md.push_str(&format!("| {} | {} |\n", a.what, sig(a.wall_s * 1e3, 3)));
+    }
     md
 }
 
