@@ -220,6 +220,32 @@ pub enum NoStep {
     },
 }
 
+/// The candidate `halvings` times below the output interval of `template`.
+pub fn candidate(template: &Solver, halvings: u32) -> Solver {
+    Solver {
+        time_step_s: template.time_step_s / f64::from(1u32 << halvings),
+        output_every: 1u64 << halvings,
+        time_step_auto: false,
+        ..*template
+    }
+}
+
+/// The first candidate's halvings of the output interval and what set it: the output interval
+/// itself, or the largest halving of it the membrane's linear phase accepts.
+pub fn first_candidate(system: &ModalSystem, template: &Solver) -> (u32, StepBound) {
+    let mut halvings = 0u32;
+    let mut start = StepBound::OutputInterval;
+    if system.membrane.is_some() {
+        while largest_linear_phase(system, candidate(template, halvings).time_step_s)
+            > LARGEST_LINEAR_PHASE
+        {
+            halvings += 1;
+            start = StepBound::LinearPhase;
+        }
+    }
+    (halvings, start)
+}
+
 /// The step of `template` (whose `time_step_s` is the output interval, the largest candidate)
 /// chosen on `system` for `template.tolerance` (module doc). `trial` runs a candidate solver
 /// without output and returns its peaks.
@@ -229,22 +255,8 @@ pub fn choose(
     mut trial: impl FnMut(&Solver) -> Result<Trial, SimulationError>,
 ) -> Result<AutoStep, SimulationError> {
     let interval = template.time_step_s;
-    let candidate = |halvings: u32| Solver {
-        time_step_s: interval / f64::from(1u32 << halvings),
-        output_every: 1u64 << halvings,
-        time_step_auto: false,
-        ..*template
-    };
-    // The first candidate: the output interval, or the largest halving of it the membrane's
-    // linear phase accepts.
-    let mut halvings = 0u32;
-    let mut start = StepBound::OutputInterval;
-    if system.membrane.is_some() {
-        while largest_linear_phase(system, candidate(halvings).time_step_s) > LARGEST_LINEAR_PHASE {
-            halvings += 1;
-            start = StepBound::LinearPhase;
-        }
-    }
+    let candidate = |halvings: u32| candidate(template, halvings);
+    let (mut halvings, start) = first_candidate(system, template);
     let mut runs = 0u32;
     let mut last_estimate = f64::INFINITY;
     // The peaks of the last run, and the estimate of the pair before it (two halvings up).
@@ -331,6 +343,15 @@ pub fn peak_deflection(
     solver: &Solver,
     cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<Trial, SimulationError> {
+    Ok(peak_deflection_run(system, solver, cancel)?.0)
+}
+
+/// [`peak_deflection`] with the run's summary (a sweep point answered by its last trial).
+pub fn peak_deflection_run(
+    system: &ModalSystem,
+    solver: &Solver,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+) -> Result<(Trial, super::RunSummary), SimulationError> {
     let every_step = Solver {
         output_every: 1,
         ..*solver
@@ -345,8 +366,9 @@ pub fn peak_deflection(
         peak.observe(s);
         Ok(())
     })?;
-    Ok(Trial {
+    let trial = Trial {
         peaks: vec![summary.peak_abs_deflection_m],
         sampling_error_m: peak.sampling_error_m(),
-    })
+    };
+    Ok((trial, summary))
 }

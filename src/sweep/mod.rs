@@ -344,8 +344,40 @@ pub fn run(
         inputs.added_mass,
         AddedMassModel::Rayleigh | AddedMassModel::RayleighCoupled
     );
-    let stepping = with_fastest_stepping(inputs);
-    let per_point = point_work_mode_steps(&stepping);
+    // With solver.time_step = "auto" each point chooses its step and then its stepping
+    // (point::run_point); the estimate takes the first step the choice can accept (a quarter of
+    // its first candidate) for its three trial runs (1.75 times that run) and, with stresses,
+    // the point's run.
+    let first_point = grid_points.first().copied();
+    let (stepping, per_point) = if let (true, Some((c, r))) =
+        (inputs.solver.time_step_auto, first_point)
+    {
+        let system = inputs
+            .system_spec()
+            .build(inputs.constants.wave(c, r), None)
+            .map_err(|source| SweepError::Point {
+                charge_mass_kg: c,
+                standoff_m: r,
+                source: source.into(),
+            })?;
+        let (halvings, _) = crate::simulate::auto_step::first_candidate(&system, &inputs.solver);
+        let first_accepted = SweepInputs {
+            solver: crate::simulate::auto_step::candidate(&inputs.solver, halvings + 2),
+            ..inputs.clone()
+        };
+        // Without stresses the accepted trial is the point's run (point::run_point).
+        let run = if inputs.stresses.is_some() {
+            point_work_mode_steps(&with_fastest_stepping(&first_accepted))
+        } else {
+            0.0
+        };
+        let trials = point_work_mode_steps(&first_accepted) * 1.75;
+        (inputs.clone(), trials + run)
+    } else {
+        let stepping = with_fastest_stepping(inputs);
+        let per_point = point_work_mode_steps(&stepping);
+        (stepping, per_point)
+    };
     // A point in the band runs both models (its load's τ/T0 is known before its run).
     let t0_s = inputs.plate.reference_period_t0_s();
     let band_points = grid_points

@@ -101,6 +101,30 @@ fn run_point(
     field: Option<&StressField>,
     peaks: &mut StressPeaks,
 ) -> Result<crate::simulate::RunSummary, SimulationError> {
+    // solver.time_step = "auto": the point's step chosen on its peak |w| (simulate's
+    // choice, crate::simulate::auto_step), then the sweep's fastest stepping of that step.
+    let resolved;
+    let inputs = if inputs.solver.time_step_auto {
+        let cancel = Some(crate::files::interrupt::flag());
+        let mut last = None;
+        let chosen = crate::simulate::auto_step::choose(system, &inputs.solver, |s| {
+            let (trial, summary) =
+                crate::simulate::auto_step::peak_deflection_run(system, s, cancel)?;
+            last = Some(summary);
+            Ok(trial)
+        })?;
+        // Without stresses the accepted trial (the last run) is the point's run.
+        if field.is_none() {
+            return Ok(last.expect("choose ran the accepted trial"));
+        }
+        resolved = super::with_fastest_stepping(&SweepInputs {
+            solver: chosen.solver(&inputs.solver),
+            ..inputs.clone()
+        });
+        &resolved
+    } else {
+        inputs
+    };
     // NSFD and RK4 points are refused where the scheme's error in the peak passes
     // solver.tolerance, as in `simulate` (the exact scheme passes without a run).
     let (checked, _) = crate::simulate::accuracy::checked_run(

@@ -4,6 +4,7 @@
 mod support;
 
 mod approach;
+mod auto_step;
 mod bad_input;
 mod commands;
 mod examples;
