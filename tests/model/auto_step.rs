@@ -1,7 +1,7 @@
 //! `solver.time_step = "auto"` (issue 46) against converged runs: the step chosen for the
 //! default tolerance gives a peak within it, and in fact within 1e-3, of the converged peak, on
 //! the paper's plates in the linear model and on the thin steel and CFRP plates in large
-//! deflection; its estimate is not below the error it estimates (beyond the reference's own);
+//! deflection; its error is at most twice its estimate (beyond the reference's own);
 //! a tight tolerance halves for accuracy and still holds.
 //!
 //! The converged peak: Richardson over the two finest of halving steps (second order), far
@@ -41,8 +41,8 @@ fn auto(output_interval_s: f64, duration_s: f64, tolerance: f64) -> Solver {
     }
 }
 
-/// The chosen run's peak against the converged one: within the tolerance and 1e-3, and the
-/// estimate not below the error it estimates (to the reference's own error, `floor`).
+/// The chosen run's peak against the converged one: within the tolerance and 1e-3, and its
+/// error at most twice the estimate (beyond the reference's own error, `floor`).
 fn check(name: &str, system: &ModalSystem, template: &Solver, fine_dt: f64, floor: f64) -> f64 {
     let chosen = choose(system, template, |s| peak_deflection(system, s, None)).unwrap();
     let reference = converged(system, template.duration_s, fine_dt);
