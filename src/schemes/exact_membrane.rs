@@ -72,6 +72,9 @@ pub struct ExactMembrane {
     cached: bool,
     /// The buffers of the membrane's evaluation, reused every step.
     work: Box<crate::model::membrane::Workspace>,
+    /// The second workspace of the tangent's product (v's fields), and its result.
+    tangent_work: Box<crate::model::membrane::Workspace>,
+    tangent_out: Vec<f64>,
     steps: u64,
     /// The power iteration's vector, kept between estimates.
     direction: Vec<f64>,
@@ -111,6 +114,8 @@ impl ExactMembrane {
             cached_g: vec![0.0; n],
             cached: false,
             work: Box::new(membrane.workspace()),
+            tangent_work: Box::new(membrane.workspace()),
+            tangent_out: vec![0.0; n],
             steps: 0,
             direction: (0..n).map(|k| 1.0 / (1 + k) as f64).collect(),
             largest_phase_sq: 0.0,
@@ -188,7 +193,14 @@ impl ExactMembrane {
     fn power_iteration(&mut self, w: &[f64], iterations: usize) -> f64 {
         let mut lambda = 0.0;
         for _ in 0..iterations {
-            let t = self.membrane.tangent_times(w, &self.direction);
+            self.membrane.tangent_times_into(
+                w,
+                &self.direction,
+                &mut self.work,
+                &mut self.tangent_work,
+                &mut self.tangent_out,
+            );
+            let t = &self.tangent_out;
             let norm = t.iter().map(|x| x * x).sum::<f64>().sqrt();
             let length = self.direction.iter().map(|x| x * x).sum::<f64>().sqrt();
             if !norm.is_finite() {
@@ -198,7 +210,9 @@ impl ExactMembrane {
                 return 0.0;
             }
             lambda = norm / length;
-            self.direction = t.iter().map(|x| x / norm).collect();
+            for (d, x) in self.direction.iter_mut().zip(t) {
+                *d = x / norm;
+            }
         }
         lambda
     }
@@ -232,7 +246,7 @@ impl ExactMembrane {
             self.slope_evaluations += 1;
             self.largest_slope_rad = self
                 .largest_slope_rad
-                .max(self.membrane.largest_slope_rad(w_m));
+                .max(self.membrane.largest_slope_into(w_m, &mut self.work));
         }
     }
 

@@ -412,6 +412,7 @@ impl VonKarman {
                 uniform_n_per_m: (0.0, 0.0),
             },
             modal: DMatrix::zeros(m, n),
+            scratch_modes: Vec::new(),
         }
     }
 
@@ -421,13 +422,6 @@ impl VonKarman {
         for (k, &(r, s)) in self.place.iter().enumerate() {
             c[(r, s)] = w[k];
         }
-    }
-
-    /// The amplitude matrix (distinct m × distinct n) of the modal vector `w`.
-    fn amplitude_matrix(&self, w: &[f64]) -> DMatrix<f64> {
-        let mut c = DMatrix::zeros(self.mx.len(), self.ny.len());
-        self.amplitude_matrix_into(w, &mut c);
-        c
     }
 
     /// w,xx, w,yy, w,xy of the modal vector `w` on the grid, into `out` (`amplitude` and
@@ -634,6 +628,7 @@ impl VonKarman {
             transform: t,
             forces,
             modal,
+            ..
         } = work;
         self.curvatures_into(w_m, amplitude, modes_by_grid, curvatures);
         let uniform = self.airy_into(curvatures, curvatures, w_m, w_m, t);
@@ -664,6 +659,8 @@ pub struct Workspace {
     transform: Transform,
     forces: MembraneForces,
     modal: DMatrix<f64>,
+    /// One value a mode (the tangent's second projection).
+    scratch_modes: Vec<f64>,
 }
 
 /// The buffers of the compatibility solve: R (then the projection's integrand) on the grid,

@@ -1,7 +1,7 @@
 //! The membrane's tangent ∂g/∂W (Newton's method of the static solve, the stability bound of
 //! the splitting), its slope bounds and its energy.
 
-use super::{Curvatures, MembraneForces, VonKarman};
+use super::{Curvatures, MembraneForces, VonKarman, Workspace};
 use nalgebra::{DMatrix, DVector};
 
 impl VonKarman {
@@ -26,6 +26,82 @@ impl VonKarman {
         let c = self.curvatures(w_m);
         let n = self.membrane_of(&c, &c, w_m, w_m);
         self.tangent_applied(&c, &n, w_m, v)
+    }
+
+    /// [`VonKarman::tangent_times`] into `out`, with the buffers of two workspaces (`at_w` for
+    /// w's fields, `at_v` for v's and the mixed membrane): no allocation.
+    pub fn tangent_times_into(
+        &self,
+        w_m: &[f64],
+        v: &[f64],
+        at_w: &mut Workspace,
+        at_v: &mut Workspace,
+        out: &mut [f64],
+    ) {
+        // w's curvatures and membrane N(w, w).
+        self.curvatures_into(
+            w_m,
+            &mut at_w.amplitude,
+            &mut at_w.modes_by_grid,
+            &mut at_w.curvatures,
+        );
+        let uniform = self.airy_into(
+            &at_w.curvatures,
+            &at_w.curvatures,
+            w_m,
+            w_m,
+            &mut at_w.transform,
+        );
+        self.grid.forces_into(
+            &at_w.transform.airy,
+            uniform,
+            &mut at_w.transform.coefficients_by_grid,
+            &mut at_w.forces,
+        );
+        // v's curvatures and the mixed membrane N(w, v).
+        self.curvatures_into(
+            v,
+            &mut at_v.amplitude,
+            &mut at_v.modes_by_grid,
+            &mut at_v.curvatures,
+        );
+        let uniform = self.airy_into(
+            &at_w.curvatures,
+            &at_v.curvatures,
+            w_m,
+            v,
+            &mut at_v.transform,
+        );
+        self.grid.forces_into(
+            &at_v.transform.airy,
+            uniform,
+            &mut at_v.transform.coefficients_by_grid,
+            &mut at_v.forces,
+        );
+        // 2·G(N(w, v), w) + G(N(w, w), v): the first into `out`, the second into at_w's modal
+        // buffer's place, added.
+        self.projected_into(
+            &at_v.forces,
+            &at_w.curvatures,
+            &mut at_v.transform.integrand,
+            &mut at_v.modes_by_grid,
+            &mut at_v.modal,
+            out,
+        );
+        let mut second = std::mem::take(&mut at_w.scratch_modes);
+        second.resize(out.len(), 0.0);
+        self.projected_into(
+            &at_w.forces,
+            &at_v.curvatures,
+            &mut at_w.transform.integrand,
+            &mut at_w.modes_by_grid,
+            &mut at_w.modal,
+            &mut second,
+        );
+        for (a, b) in out.iter_mut().zip(&second) {
+            *a = 2.0 * *a + b;
+        }
+        at_w.scratch_modes = second;
     }
 
     /// 2·G(N(w, v), w) + G(N(w, w), v), given w's curvatures `c` and membrane `n`.
@@ -61,11 +137,27 @@ impl VonKarman {
     /// The largest slope |∇w| = √(w,x² + w,y²) over the grid \[rad\] of the displacement
     /// `w_m` (the rotation of the moderate-rotation bound [`MODERATE_ROTATION_LIMIT_RAD`]).
     pub fn largest_slope_rad(&self, w_m: &[f64]) -> f64 {
-        let c = self.amplitude_matrix(w_m);
-        let wx = &self.cos_x_a * (&c * &self.sin_y);
-        let wy = &self.sin_x * (&c * &self.cos_y_b);
-        wx.iter()
-            .zip(wy.iter())
+        self.largest_slope_into(w_m, &mut self.workspace())
+    }
+
+    /// [`VonKarman::largest_slope_rad`] with the buffers of `work` (its curvature fields hold
+    /// w,x and w,y after): no allocation.
+    pub fn largest_slope_into(&self, w_m: &[f64], work: &mut Workspace) -> f64 {
+        let Workspace {
+            amplitude,
+            modes_by_grid,
+            curvatures,
+            ..
+        } = work;
+        self.amplitude_matrix_into(w_m, amplitude);
+        modes_by_grid.gemm(1.0, amplitude, &self.sin_y, 0.0);
+        curvatures.xx.gemm(1.0, &self.cos_x_a, modes_by_grid, 0.0);
+        modes_by_grid.gemm(1.0, amplitude, &self.cos_y_b, 0.0);
+        curvatures.yy.gemm(1.0, &self.sin_x, modes_by_grid, 0.0);
+        curvatures
+            .xx
+            .iter()
+            .zip(curvatures.yy.iter())
             .fold(0.0f64, |s, (a, b)| s.max(a.hypot(*b)))
     }
 
