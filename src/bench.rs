@@ -301,6 +301,18 @@ pub fn measure(problem: &Problem, c: Configuration) -> Result<TimingRow, Simulat
     })
 }
 
+/// The median wall time \[s\] of `repeats` (at least one) calls of `f`.
+fn median_wall_s(repeats: usize, f: &mut dyn FnMut()) -> f64 {
+    let times: Vec<f64> = (0..repeats.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    median(&times)
+}
+
 /// One timed part of a workload: a step of the exact added mass (issue 10) on the thick CFRP
 /// plate's 144 modes, or of large deflection (issue 46) on the thin one's.
 #[derive(Debug, Clone, PartialEq)]
@@ -323,16 +335,7 @@ fn time_exact_added_mass(paper: &Paper, repeats: usize) -> Vec<PartTiming> {
     );
     let fluid = crate::model::fluid::Fluid::SEA_WATER;
     let modes = odd_modes(paper::CFRP_MODES_PER_DIRECTION);
-    let median = |f: &mut dyn FnMut()| {
-        let times: Vec<f64> = (0..repeats.max(1))
-            .map(|_| {
-                let t = Instant::now();
-                f();
-                t.elapsed().as_secs_f64()
-            })
-            .collect();
-        median(&times)
-    };
+    let median = |f: &mut dyn FnMut()| median_wall_s(repeats, f);
     let exact = modal_added_mass(&fluid, &plate.basis(), &modes);
     let matrix_s = median(&mut || {
         // Not `modal_added_mass`, which keeps the matrices it computed.
@@ -402,16 +405,7 @@ fn time_large_deflection(paper: &Paper, repeats: usize) -> Result<Vec<PartTiming
         .with_membrane(&plate, InplaneEdges::Immovable)
         .map_err(SimulationError::from)?;
     let membrane = system.membrane.clone().expect("just built");
-    let median = |f: &mut dyn FnMut()| {
-        let times: Vec<f64> = (0..repeats.max(1))
-            .map(|_| {
-                let t = Instant::now();
-                f();
-                t.elapsed().as_secs_f64()
-            })
-            .collect();
-        median(&times)
-    };
+    let median = |f: &mut dyn FnMut()| median_wall_s(repeats, f);
     // The state of the peak, from a run to it.
     let mut stepper = Stepper::new(Scheme::Exact, &system, 1e-6);
     let mut st = ModalStates::initial(&system);
