@@ -25,8 +25,8 @@
 //!                #   false (true: the von Kármán membrane, with inplane_edges = "immovable" |
 //!                #   "movable", scheme "exact"); either kind: baffle = false (true: set in an
 //!                #   infinite rigid baffle)
-//! [solver]       # scheme = "nsfd" | "rk4" | "exact", time_step, duration, cavitation = false,
-//!                # output_every = 1
+//! [solver]       # scheme = "nsfd" | "rk4" | "exact", time_step (s, or "auto"), duration,
+//!                # cavitation = false, output_every = 1 (or output_interval with "auto")
 //! [sweep]        # optional, for `sweep`: charge_mass = { from, to, points, spacing = "log" |
 //!                #   "linear" } [kg], standoff = { … } [m]
 //! ```

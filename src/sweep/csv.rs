@@ -20,6 +20,10 @@ pub const CSV_FAILURE_COLUMNS: &str = "max_failure_index,fails";
 /// the two models' peaks (|Δw|/the larger; empty elsewhere).
 pub const CSV_APPROACH_COLUMNS: &str = "approach,model_spread";
 
+/// The column a sweep with `solver.time_step = "auto"` appends after those: each point's
+/// chosen step \[s\].
+pub const CSV_AUTO_STEP_COLUMN: &str = "time_step_s";
+
 impl SweepPoint {
     /// The `invalid_reason` cell ([`InvalidReason::label`]; "large_rotation" in place of
     /// "large_deflection" for a large-deflection point), empty when valid.
@@ -40,6 +44,12 @@ pub fn to_csv(points: &[SweepPoint], stresses: Option<Verdict>) -> String {
         (true, false) => CSV_HEADER_LARGE_DEFLECTION.to_string(),
         (false, true) => format!("{CSV_HEADER},{CSV_APPROACH_COLUMNS}"),
         (true, true) => format!("{CSV_HEADER_LARGE_DEFLECTION},{CSV_APPROACH_COLUMNS}"),
+    };
+    let auto = points.iter().any(|p| p.time_step_s.is_some());
+    let base = if auto {
+        format!("{base},{CSV_AUTO_STEP_COLUMN}")
+    } else {
+        base
     };
     let header = match stresses {
         None => base.to_string(),
@@ -71,6 +81,9 @@ pub fn to_csv(points: &[SweepPoint], stresses: Option<Verdict>) -> String {
             if answered {
                 cells.push(p.answered_by.map_or("daa1", Region::name).to_string());
                 cells.push(p.model_spread.map_or(String::new(), sig10));
+            }
+            if auto {
+                cells.push(p.time_step_s.map_or(String::new(), sig10));
             }
             if let (Some(verdict), Some(st)) = (stresses, p.stress) {
                 cells.push(sig10(st.max_judged));

@@ -128,6 +128,9 @@ pub struct SweepPoint {
     /// In the band between the paper's two regions: |w_DAA1 − w_two-step| / the larger, the
     /// stated model uncertainty of the point's answer.
     pub model_spread: Option<f64>,
+    /// The step `solver.time_step = "auto"` chose for this point \[s\] (`None` with a step in
+    /// seconds).
+    pub time_step_s: Option<f64>,
 }
 
 /// The stress verdict of one grid point ([`crate::model::stress::field::StressPeaks`] over the
@@ -458,8 +461,8 @@ mod point;
 mod validity;
 
 pub use csv::{
-    CSV_APPROACH_COLUMNS, CSV_FAILURE_COLUMNS, CSV_HEADER, CSV_HEADER_LARGE_DEFLECTION,
-    CSV_STRESS_COLUMNS, to_csv,
+    CSV_APPROACH_COLUMNS, CSV_AUTO_STEP_COLUMN, CSV_FAILURE_COLUMNS, CSV_HEADER,
+    CSV_HEADER_LARGE_DEFLECTION, CSV_STRESS_COLUMNS, to_csv,
 };
 pub use validity::InvalidReason;
 

@@ -39,8 +39,8 @@ pub(super) fn point_with(
             let by_daa1 = run_point(inputs, &daa1, field, &mut peaks)?;
             let by_two_step = run_point(inputs, &two_step_system()?, field, &mut other)?;
             let (w_d, w_t) = (
-                by_daa1.peak_abs_deflection_m,
-                by_two_step.peak_abs_deflection_m,
+                by_daa1.0.peak_abs_deflection_m,
+                by_two_step.0.peak_abs_deflection_m,
             );
             let spread = Some(two_step::model_spread(w_d, w_t));
             if w_t > w_d {
@@ -50,6 +50,7 @@ pub(super) fn point_with(
             }
         }
     };
+    let (summary, time_step_s) = summary;
     let stress = field.and_then(|field| {
         let max_judged = peaks.judged?.value;
         Some(PointStress {
@@ -91,19 +92,22 @@ pub(super) fn point_with(
         stress,
         answered_by: (inputs.approach != Approach::Daa1).then_some(region),
         model_spread,
+        time_step_s,
     })
 }
 
-/// One run of a point's system, its stresses judged into `peaks` where `field` is given.
+/// One run of a point's system, its stresses judged into `peaks` where `field` is given; with
+/// `time_step = "auto"` the step chosen for it.
 fn run_point(
     inputs: &SweepInputs,
     system: &crate::model::daa1::ModalSystem,
     field: Option<&StressField>,
     peaks: &mut StressPeaks,
-) -> Result<crate::simulate::RunSummary, SimulationError> {
+) -> Result<(crate::simulate::RunSummary, Option<f64>), SimulationError> {
     // solver.time_step = "auto": the point's step chosen on its peak |w| (simulate's
     // choice, crate::simulate::auto_step), then the sweep's fastest stepping of that step.
     let resolved;
+    let mut chosen_step_s = None;
     let inputs = if inputs.solver.time_step_auto {
         let cancel = Some(crate::files::interrupt::flag());
         let mut last = None;
@@ -115,8 +119,10 @@ fn run_point(
         })?;
         // Without stresses the accepted trial (the last run) is the point's run.
         if field.is_none() {
-            return Ok(last.expect("choose ran the accepted trial"));
+            let summary = last.expect("choose ran the accepted trial");
+            return Ok((summary, Some(chosen.time_step_s)));
         }
+        chosen_step_s = Some(chosen.time_step_s);
         resolved = super::with_fastest_stepping(&SweepInputs {
             solver: chosen.solver(&inputs.solver),
             ..inputs.clone()
@@ -133,18 +139,20 @@ fn run_point(
         None,
         Some(crate::files::interrupt::flag()),
     )?;
-    checked.run(
-        &[],
-        RunControl {
-            cancel: Some(crate::files::interrupt::flag()),
-            states: field.is_some(),
-            ..RunControl::default()
-        },
-        |sample, _, w_m| {
-            if let Some(field) = field {
-                peaks.observe(field, sample.t_s, &field.stresses(w_m));
-            }
-            Ok(())
-        },
-    )
+    checked
+        .run(
+            &[],
+            RunControl {
+                cancel: Some(crate::files::interrupt::flag()),
+                states: field.is_some(),
+                ..RunControl::default()
+            },
+            |sample, _, w_m| {
+                if let Some(field) = field {
+                    peaks.observe(field, sample.t_s, &field.stresses(w_m));
+                }
+                Ok(())
+            },
+        )
+        .map(|summary| (summary, chosen_step_s))
 }

@@ -384,6 +384,7 @@ fn a_map_of_invalid_points_only_stays_legible() {
                 }),
                 answered_by: None,
                 model_spread: None,
+                time_step_s: None,
             });
         }
     }

@@ -137,6 +137,20 @@ fn stresses_and_sweep_take_the_chosen_step() {
     assert_eq!(o.status.code(), Some(0), "{err}");
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
     assert_eq!(csv.lines().count(), 5, "{csv}");
+    // Each point's chosen step, a halving of the output interval of 10 µs.
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let column = header
+        .iter()
+        .position(|h| *h == "time_step_s")
+        .expect("time_step_s");
+    for row in csv.lines().skip(1) {
+        let dt: f64 = row.split(',').nth(column).unwrap().parse().unwrap();
+        let halvings = (1e-5 / dt).log2();
+        assert!(
+            (halvings - halvings.round()).abs() < 1e-9 && halvings >= 2.0,
+            "{row}"
+        );
+    }
 }
 
 #[test]
