@@ -4,28 +4,24 @@
 //! The exact scheme's error in a run's peak |w| has two parts, both of second order in the step
 //! h: the peak read off the Δt grid (a smooth maximum sampled at spacing h is low by at most
 //! ½|ẅ|(h/2)²; the linear part is exact at any step), and in large deflection the Strang
-//! splitting of the membrane's kicks ([`crate::schemes::exact_membrane`], second order). So with
-//! P(h) a run's peak, P(h) − P(h/2) ≈ 3·e(h/2), and the estimated relative error of the finer run
-//! is Richardson's (step doubling over the whole run)
+//! splitting of the membrane's kicks ([`crate::schemes::exact_membrane`], second order); with
+//! `cavitation = true` (the rigid plate) the clamp's switching times are first order. So the
+//! estimate is step doubling over the whole run with the order observed: with P(h) a run's
+//! peak and three levels h, h/2, h/4, the relative changes u = |P(h) − P(h/2)|/P(h/2) and
+//! l = |P(h/2) − P(h/4)|/P(h/4) give the order p = log₂(u/l), clamped to [1, 2], and
 //!
 //! ```text
-//! ε(h/2) = max over the compared peaks of |P(h) − P(h/2)| / (3·|P(h/2)|)
+//! ε(h/4) = max( l/(2^p − 1),  u/((2^p − 1)·2^p) )
 //! ```
 //!
-//! (with `--stresses` the peak equivalent stress or failure index is compared too). A pair
-//! can agree by chance before the error is of second order (on the thin CFRP plate in large
-//! deflection the peaks at 4 and 2 µs differ by 2e-7 of the peak while the 2 µs run is 1.1e-5
-//! off the converged one: the grid's sampling and the splitting cancel), so a run is accepted
-//! from three levels h, h/2, h/4, with the estimate of the finest
-//!
-//! ```text
-//! ε(h/4) = max(ε_pair(h/2, h/4), ε_pair(h, h/2)/4)
-//! ```
-//!
-//! (the coarser pair's estimate carried down by the second order): a chance agreement of one
-//! pair is covered by the other. Nested grids can also share the sample next to the peak at
-//! every level, so the peak's sampling error is taken from the finest run itself, v²/(2|a|) at
-//! its peak sample ([`PeakSample`]), and ε is the larger of the two. The
+//! (Richardson on the lower pair, and the upper pair's estimate carried down by the order: a
+//! chance agreement of one pair is covered by the other; p is 1 where either change is 0). A
+//! single pair is not enough: on the thin CFRP plate in large deflection the peaks at 4 and
+//! 2 µs differ by 5.5e-7 of the peak while the 2 µs run is 1.1e-5 off the converged one (the
+//! grid's sampling and the splitting cancel). Nested grids can also share the sample next to
+//! the peak at every level, so the peak's sampling error is taken from the finest run itself,
+//! v²/(2|a|) at its peak sample ([`PeakSample`]), and ε is the larger of the two. With
+//! `--stresses` the peak equivalent stress or failure index is compared too. The
 //! candidates are h = T_out/2^j, T_out the output interval (`solver.output_interval`), so every
 //! output stays on the step grid; the first is the largest the membrane's linear phase accepts
 //! (Δt·ω0_max ≤ [`LARGEST_LINEAR_PHASE`], the splitting's stability before the run) or T_out
@@ -113,7 +109,7 @@ impl AutoStep {
     /// The summary line of a run.
     pub fn summary_line(&self, tolerance: f64) -> String {
         format!(
-            "time step (solver.time_step = \"auto\"): {} s, {}; its peak |w| = {} m against {} m at twice the step, an estimated error of {} (step doubling over three levels, second order) within solver.tolerance = {}; {} runs",
+            "time step (solver.time_step = \"auto\"): {} s, {}; its peak |w| = {} m against {} m at twice the step, an estimated error of {} (step doubling over three levels at their observed order, and the peak's sampling) within solver.tolerance = {}; {} runs",
             crate::numfmt::sig(self.time_step_s, 4),
             self.bound.describe(),
             crate::numfmt::sig(self.fine_peaks[0], 7),
@@ -125,9 +121,9 @@ impl AutoStep {
     }
 }
 
-/// ε of the module doc between the peaks at h (`coarse`) and h/2 (`fine`): 0 where both are 0,
-/// infinite where only the coarse one is not.
-pub fn richardson_error(coarse: &[f64], fine: &[f64]) -> f64 {
+/// The relative change of the compared peaks between two levels, the largest over the peaks:
+/// |P(h) − P(h/2)|/|P(h/2)| (0 where both are 0, infinite where only the coarse one is not).
+pub fn relative_change(coarse: &[f64], fine: &[f64]) -> f64 {
     coarse
         .iter()
         .zip(fine)
@@ -136,12 +132,27 @@ pub fn richardson_error(coarse: &[f64], fine: &[f64]) -> f64 {
             if gap == 0.0 {
                 0.0
             } else if f.abs() > 0.0 {
-                gap / (3.0 * f.abs())
+                gap / f.abs()
             } else {
                 f64::INFINITY
             }
         })
         .fold(0.0, f64::max)
+}
+
+/// ε(h/4) of the module doc from the relative changes of three levels, `upper` between h and
+/// h/2 and `lower` between h/2 and h/4: the observed order p = log₂(upper/lower) clamped to
+/// [1, 2] (1 where either change is 0: no order is seen, so the lower one is assumed), and
+/// the larger of the lower pair's Richardson estimate lower/(2^p − 1) and the upper pair's
+/// carried down, upper/((2^p − 1)·2^p).
+pub fn three_level_estimate(upper: f64, lower: f64) -> f64 {
+    let order = if upper > 0.0 && lower > 0.0 {
+        (upper / lower).log2().clamp(1.0, 2.0)
+    } else {
+        1.0
+    };
+    let factor = 2f64.powf(order) - 1.0;
+    (lower / factor).max(upper / factor / 2f64.powf(order))
 }
 
 /// What a candidate's run gives the search: the compared peaks (peak |w| first) and the
@@ -290,14 +301,14 @@ pub fn choose(
                 sampling_error_m,
             }) => {
                 if let Some(coarse) = coarse.take() {
-                    let this_pair = richardson_error(&coarse, &fine);
+                    let this_pair = relative_change(&coarse, &fine);
                     if let Some(before) = pair_before {
                         let sampling = if fine[0] > 0.0 {
                             sampling_error_m / fine[0]
                         } else {
                             0.0
                         };
-                        let estimate = this_pair.max(before / 4.0).max(sampling);
+                        let estimate = three_level_estimate(before, this_pair).max(sampling);
                         if estimate <= template.tolerance {
                             let bound = if after_refusal {
                                 StepBound::Stiffening
@@ -371,4 +382,23 @@ pub fn peak_deflection_run(
         sampling_error_m: peak.sampling_error_m(),
     };
     Ok((trial, summary))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::three_level_estimate;
+
+    /// Second-order changes (each a quarter of the one above) give Richardson's l/3; first
+    /// order (halves) l/1; a change of 0 assumes the first order; both 0 is 0.
+    #[test]
+    fn the_estimate_follows_the_observed_order() {
+        assert!((three_level_estimate(4e-4, 1e-4) - 1e-4 / 3.0).abs() < 1e-18);
+        assert!((three_level_estimate(2e-4, 1e-4) - 1e-4).abs() < 1e-18);
+        // Faster than second order is taken as second; slower than first as first.
+        assert!((three_level_estimate(1.6e-3, 1e-4) - 1.6e-3 / 12.0).abs() < 1e-18);
+        assert!((three_level_estimate(1e-4, 1e-4) - 1e-4).abs() < 1e-18);
+        assert_eq!(three_level_estimate(0.0, 1e-4), 1e-4);
+        assert_eq!(three_level_estimate(1e-4, 0.0), 0.5e-4);
+        assert_eq!(three_level_estimate(0.0, 0.0), 0.0);
+    }
 }
