@@ -148,7 +148,11 @@ fn run_point(
                 ..RunControl::default()
             },
             |sample, _, w_m| {
-                if let Some(field) = field {
+                // A state whose bound cannot raise the point's largest judged value is
+                // skipped: the point keeps only that value and whether it fails.
+                if let Some(field) = field
+                    && peaks.may_rise(field, w_m)
+                {
                     peaks.observe(field, sample.t_s, &field.stresses(w_m));
                 }
                 Ok(())

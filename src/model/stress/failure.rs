@@ -203,6 +203,19 @@ impl PreparedCriterion {
     /// the same value as [`PreparedCriterion::index`], with the square root of a quadratic
     /// criterion taken only past the floor (1/R ≥ m ⟺ a + b·m ≥ m² for a R² + b R = 1,
     /// a ≥ 0).
+    /// Whether the index is sublinear in the stress, index(σ + τ) ≤ index(σ) + index(τ) and
+    /// index(sσ) = s·index(σ) for s ≥ 0: the strength ratio 1/R of a convex safe set holding
+    /// the origin (its gauge). Maximum stress (a box) and Tsai–Wu (an ellipsoid: F11, F22 and
+    /// F66 positive and F12 = −½√(F11F22) make the quadratic form positive definite) are;
+    /// Tsai–Hill, whose strengths follow the stresses' signs, and Hashin, whose modes switch
+    /// with them, are not taken as such.
+    pub fn is_sublinear(&self) -> bool {
+        matches!(
+            self.criterion,
+            FailureCriterion::MaxStress | FailureCriterion::TsaiWu
+        )
+    }
+
     pub fn index_above(&self, stress: &PlyStress, floor: f64) -> Option<FailureIndex> {
         let above = |a: f64, b: f64| floor <= 0.0 || a + b * floor >= floor * floor;
         let (s1, s2, t) = (stress.sigma_1_pa, stress.sigma_2_pa, stress.tau_12_pa);

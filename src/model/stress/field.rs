@@ -139,6 +139,8 @@ pub struct StressField {
     prepared: Option<PreparedCriterion>,
     /// In large deflection, the membrane and its synthesis tables at the grid points.
     membrane: Option<(Arc<VonKarman>, ForceTables)>,
+    /// [`StressField::mode_bounds`], computed at its first use.
+    mode_bounds: std::sync::OnceLock<Option<Vec<f64>>>,
 }
 
 /// The stresses of one state on the grid: per point (x-major) and face, the three in-plane
@@ -304,7 +306,57 @@ impl StressField {
             verdict,
             prepared,
             membrane,
+            mode_bounds: std::sync::OnceLock::new(),
         })
+    }
+
+    /// Per mode k, the largest judged value of the unit state ±e_k over the grid, every face
+    /// and the transverse shear's delamination index where judged: M_k, so that the judged
+    /// value of any state W is at most Σ |W_k|·M_k, when the judged value is sublinear in the
+    /// stresses (von Mises; a laminate's largest |σ1| without strengths; maximum stress or
+    /// Tsai–Wu, [`PreparedCriterion::is_sublinear`]; the delamination index) and the stresses
+    /// are linear in W (no membrane). `None` otherwise. A sweep point skips the samples whose
+    /// bound cannot raise its largest judged value ([`StressPeaks::may_rise`]).
+    pub fn mode_bounds(&self) -> Option<&[f64]> {
+        self.mode_bounds
+            .get_or_init(|| {
+                let sublinear = match (&self.verdict, &self.prepared) {
+                    (Verdict::VonMises { .. }, _) => true,
+                    (Verdict::Lamina { .. }, None) => true,
+                    (Verdict::Lamina { .. }, Some(c)) => c.is_sublinear(),
+                };
+                if !sublinear || self.membrane.is_some() {
+                    return None;
+                }
+                let interlaminar = self.interlaminar_shear_pa();
+                let bounds = (0..self.modes)
+                    .map(|k| {
+                        let mut unit = vec![0.0; self.modes];
+                        let mut largest = 0.0f64;
+                        for sign in [1.0, -1.0] {
+                            unit[k] = sign;
+                            let st = self.stresses(&unit);
+                            for sigma in &st.in_plane_pa {
+                                if let Some(j) = self.judge_above(sigma, 0.0) {
+                                    largest = largest.max(j.index);
+                                }
+                            }
+                            if let Some(strength) = interlaminar {
+                                for tau in &st.transverse_pa {
+                                    largest = largest.max(
+                                        crate::model::stress::failure::interlaminar_index(
+                                            *tau, strength,
+                                        ),
+                                    );
+                                }
+                            }
+                        }
+                        largest
+                    })
+                    .collect();
+                Some(bounds)
+            })
+            .as_deref()
     }
 
     /// [`work_mode_steps`] of this field: one evaluation of every grid point and ply face.
@@ -669,6 +721,21 @@ impl StressPeaks {
     /// Whether the run yields or fails anywhere on the grid.
     pub fn fails(&self) -> bool {
         self.first_failure.is_some()
+    }
+
+    /// Whether the state `w_m` may raise the largest judged value (and so also fail where
+    /// none is known: a failure is at least the threshold, and a largest value at or above it
+    /// has failed): false when its bound Σ |W_k|·M_k ([`StressField::mode_bounds`]), with a
+    /// margin of 1e-9 above rounding, is below the largest so far. Without bounds, true. The
+    /// transverse shear's own largest is not kept by a state skipped this way.
+    pub fn may_rise(&self, field: &StressField, w_m: &[f64]) -> bool {
+        match (field.mode_bounds(), self.judged) {
+            (Some(bounds), Some(largest)) => {
+                let bound: f64 = w_m.iter().zip(bounds).map(|(w, m)| w.abs() * m).sum();
+                bound * (1.0 + 1e-9) >= largest.value || bound.is_nan()
+            }
+            _ => true,
+        }
     }
 }
 

@@ -207,3 +207,78 @@ fn stresses_converge_more_slowly_than_the_deflection() {
         );
     }
 }
+
+/// The judged value of a state is at most Σ |W_k|·M_k ([`StressField::mode_bounds`]) for the
+/// sublinear verdicts (von Mises; Tsai–Wu and maximum stress with the delamination index), on
+/// random states; Tsai–Hill and Hashin have no bounds; a skipped state cannot raise the
+/// largest judged value ([`StressPeaks::may_rise`]).
+#[test]
+fn the_mode_bounds_bound_every_state() {
+    let paper = crate::paper::Paper::bundled().unwrap();
+    let cfrp = paper.cfrp_plate(0.1, crate::model::readings::CfrpStacking::default());
+    let strengths = LaminaStrengths {
+        xt_pa: 2.0e9,
+        xc_pa: 1.2e9,
+        yt_pa: 5.0e7,
+        yc_pa: 2.0e8,
+        s12_pa: 8.0e7,
+        s23_pa: Some(6.0e7),
+        interlaminar_shear_pa: Some(9.0e7),
+    };
+    let m = 4;
+    let mut next = crate::test_rng::xorshift64(7);
+    let mut random = move || (next() >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+    let lamina = |criterion| Verdict::Lamina {
+        strengths: Some(strengths),
+        criterion,
+    };
+    for (plate, verdict, bounded) in [
+        (
+            steel(1.0, 0.8, 5e-3),
+            Verdict::VonMises {
+                yield_stress_pa: Some(240e6),
+            },
+            true,
+        ),
+        (cfrp.clone(), lamina(FailureCriterion::TsaiWu), true),
+        (cfrp.clone(), lamina(FailureCriterion::MaxStress), true),
+        (cfrp.clone(), lamina(FailureCriterion::TsaiHill), false),
+        (cfrp.clone(), lamina(FailureCriterion::Hashin), false),
+    ] {
+        let field = StressField::new(&plate, m, verdict, None).unwrap();
+        let Some(bounds) = field.mode_bounds() else {
+            assert!(!bounded, "{verdict:?}");
+            continue;
+        };
+        assert!(bounded, "{verdict:?}");
+        for _ in 0..50 {
+            let w: Vec<f64> = (0..(m * m) as usize)
+                .map(|k| 1e-3 * random() / (1.0 + k as f64))
+                .collect();
+            let mut peaks = StressPeaks::default();
+            peaks.observe(&field, 0.0, &field.stresses(&w));
+            let judged = peaks.judged.unwrap().value;
+            let bound: f64 = w.iter().zip(bounds).map(|(w, b)| w.abs() * b).sum();
+            assert!(
+                judged <= bound * (1.0 + 1e-12),
+                "{verdict:?}: {judged} > {bound}"
+            );
+            // Skipped against a largest above its bound; judged against one below its value.
+            let with_largest = |value: f64| StressPeaks {
+                judged: Some(FieldPeak {
+                    value,
+                    ..peaks.judged.unwrap()
+                }),
+                ..StressPeaks::default()
+            };
+            assert!(
+                !with_largest(1.01 * bound).may_rise(&field, &w),
+                "{verdict:?}"
+            );
+            assert!(
+                with_largest(0.99 * judged).may_rise(&field, &w),
+                "{verdict:?}"
+            );
+        }
+    }
+}
