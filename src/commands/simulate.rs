@@ -65,29 +65,12 @@ pub fn simulate(
             }
             let mut judge = super::stress_output::StressOutput::of(&s, structure, system)
                 .map_err(|e| simulate::SimulationError::StressSetup(e.to_string()))?;
-            let control = RunControl {
-                cancel,
-                states: true,
-                threads: 1,
-                ..RunControl::default()
+            // The judged peak so far, the second compared peak.
+            let mut judged = |t_s: f64, w_m: &[f64]| {
+                judge.observe(t_s, w_m, None);
+                judge.peaks.judged.map_or(0.0, |p| p.value)
             };
-            let every_step = simulate::Solver {
-                output_every: 1,
-                ..*trial
-            };
-            let mut peak = simulate::auto_step::PeakSample::default();
-            let summary = simulate::run(system, &every_step, &[], control, |row, _, w_m| {
-                peak.observe(row);
-                judge.observe(row.t_s, w_m, None);
-                Ok(())
-            })?;
-            Ok(simulate::auto_step::Trial {
-                peaks: vec![
-                    summary.peak_abs_deflection_m,
-                    judge.peaks.judged.map_or(0.0, |p| p.value),
-                ],
-                sampling_error_m: peak.sampling_error_m(),
-            })
+            Ok(simulate::auto_step::trial_run(system, trial, cancel, Some(&mut judged))?.0)
         })
         .map_err(named)?;
         let line = chosen.summary_line(solver.tolerance);

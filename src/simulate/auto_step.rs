@@ -266,7 +266,6 @@ pub fn choose(
     mut trial: impl FnMut(&Solver) -> Result<Trial, SimulationError>,
 ) -> Result<AutoStep, SimulationError> {
     let interval = template.time_step_s;
-    let candidate = |halvings: u32| candidate(template, halvings);
     let (mut halvings, start) = first_candidate(system, template);
     let mut runs = 0u32;
     let mut last_estimate = f64::INFINITY;
@@ -275,7 +274,7 @@ pub fn choose(
     let mut pair_before: Option<f64> = None;
     let mut after_refusal = false;
     loop {
-        let solver = candidate(halvings);
+        let solver = candidate(template, halvings);
         if solver.time_step_s < interval * SMALLEST_FRACTION {
             return Err(NoStep::TooSmall {
                 time_step_s: solver.time_step_s,
@@ -363,6 +362,23 @@ pub fn peak_deflection_run(
     solver: &Solver,
     cancel: Option<&std::sync::atomic::AtomicBool>,
 ) -> Result<(Trial, super::RunSummary), SimulationError> {
+    trial_run(system, solver, cancel, None)
+}
+
+/// What a trial hands every step's time \[s\] and modal deflections \[m\] to: the second
+/// compared peak so far.
+pub type StateObserver<'a> = dyn FnMut(f64, &[f64]) -> f64 + 'a;
+
+/// A candidate's run with every step an output and no rows written: its peak |w| and the
+/// peak's sampling error, and the run's summary. With `observe` (the modal deflections of
+/// every step, `--stresses`' judge) the states are handed over and its value is the second
+/// compared peak.
+pub fn trial_run(
+    system: &ModalSystem,
+    solver: &Solver,
+    cancel: Option<&std::sync::atomic::AtomicBool>,
+    mut observe: Option<&mut StateObserver>,
+) -> Result<(Trial, super::RunSummary), SimulationError> {
     let every_step = Solver {
         output_every: 1,
         ..*solver
@@ -370,15 +386,22 @@ pub fn peak_deflection_run(
     let control = super::RunControl {
         cancel,
         threads: 1,
+        states: observe.is_some(),
         ..super::RunControl::default()
     };
     let mut peak = PeakSample::default();
-    let summary = super::run(system, &every_step, &[], control, |s, _, _| {
+    let mut second = None;
+    let summary = super::run(system, &every_step, &[], control, |s, _, w_m| {
         peak.observe(s);
+        if let Some(observe) = observe.as_mut() {
+            second = Some(observe(s.t_s, w_m));
+        }
         Ok(())
     })?;
+    let mut peaks = vec![summary.peak_abs_deflection_m];
+    peaks.extend(second);
     let trial = Trial {
-        peaks: vec![summary.peak_abs_deflection_m],
+        peaks,
         sampling_error_m: peak.sampling_error_m(),
     };
     Ok((trial, summary))
