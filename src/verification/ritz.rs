@@ -361,8 +361,11 @@ mod tests {
             Mode { m: 4, n: 5 },
         ] {
             let r = ritz.mode_dominated_by(mode).expect("present");
-            let navier = (modal_stiffness_n_per_m3(&s, a, b, mode.m, mode.n, TwistCoupling::Reddy)
-                / ms)
+            let navier = (modal_stiffness_n_per_m3(
+                &s,
+                crate::model::plate::navier::Wavenumbers::of(a, b, mode.m, mode.n),
+                TwistCoupling::Reddy,
+            ) / ms)
                 .sqrt()
                 / (2.0 * PI);
             crate::assert_rel!(r.frequency_hz, navier, 1e-10);
@@ -409,7 +412,12 @@ mod tests {
         let (a, b, ms) = (0.3, 0.3, 27.0);
         let fundamental =
             |terms| RitzPlate::new(&s, a, b, ms, terms).modes_in_air()[0].frequency_hz;
-        let navier = (modal_stiffness_n_per_m3(&s, a, b, 1, 1, TwistCoupling::Reddy) / ms).sqrt()
+        let navier = (modal_stiffness_n_per_m3(
+            &s,
+            crate::model::plate::navier::Wavenumbers::of(a, b, 1, 1),
+            TwistCoupling::Reddy,
+        ) / ms)
+            .sqrt()
             / (2.0 * PI);
         let (f6, f12, f18) = (fundamental(6), fundamental(12), fundamental(18));
         assert!(f6 < navier, "{f6} vs Navier {navier}");

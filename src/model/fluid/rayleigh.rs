@@ -30,7 +30,7 @@
 //! pairs is one matrix product.
 
 use crate::model::fluid::Fluid;
-use crate::model::plate::basis::{Basis, Mode, Support};
+use crate::model::plate::basis::{Basis, Direction, Mode};
 use crate::model::recent::Recent;
 use nalgebra::DMatrix;
 use rustfft::FftPlanner;
@@ -198,15 +198,6 @@ fn separable_entries_kg(
         .collect()
 }
 
-/// The 1D factor of mode number `m` of the support, sampled at `cells` cell centres.
-fn factor(support: Support, m: u32, cells: usize) -> Vec<f64> {
-    match support {
-        Support::SimplySupported => (0..cells)
-            .map(|k| (m as f64 * PI * (k as f64 + 0.5) / cells as f64).sin())
-            .collect(),
-    }
-}
-
 /// M_ij \[kg\] of `modes` on an nx × ny grid.
 fn matrix_on_grid(
     fluid: &Fluid,
@@ -239,8 +230,14 @@ fn entries_on_grid(
     ms.dedup();
     ns.sort_unstable();
     ns.dedup();
-    let x_shapes: Vec<Vec<f64>> = ms.iter().map(|&m| factor(basis.support, m, nx)).collect();
-    let y_shapes: Vec<Vec<f64>> = ns.iter().map(|&n| factor(basis.support, n, ny)).collect();
+    let x_shapes: Vec<Vec<f64>> = ms
+        .iter()
+        .map(|&m| basis.axis_factor_at_cell_centres(Direction::X, m, nx))
+        .collect();
+    let y_shapes: Vec<Vec<f64>> = ns
+        .iter()
+        .map(|&n| basis.axis_factor_at_cell_centres(Direction::Y, n, ny))
+        .collect();
     let pairs: Vec<(usize, usize)> = modes
         .iter()
         .map(|md| {

@@ -21,7 +21,7 @@
 
 use crate::model::fluid::Fluid;
 use crate::model::fluid::retarded::{DiscreteKernel, RetardedSystem};
-use crate::model::plate::basis::{Basis, Mode, Support};
+use crate::model::plate::basis::{Basis, Mode};
 use crate::model::quadrature::{Reference, composite};
 use crate::model::recent::Recent;
 use nalgebra::DMatrix;
@@ -147,9 +147,10 @@ pub struct ModalKernels {
 
 impl ModalKernels {
     pub fn new(basis: &Basis, modes: &[Mode]) -> ModalKernels {
-        match basis.support {
-            Support::SimplySupported => {}
-        }
+        assert!(
+            basis.is_sine_series(),
+            "the retarded kernels are sine series (the scenario refuses fluid.model = \"retarded\" on any other basis)"
+        );
         let max_wavenumbers = modes.iter().fold((0.0f64, 0.0f64), |(kx, ky), &mode| {
             let (a, b) = basis.wavenumbers(mode);
             (kx.max(a), ky.max(b))

@@ -101,6 +101,12 @@ pub enum MembraneError {
     ExtensionShearCoupling { ratio: f64 },
     #[error("the membrane stiffness {name} is {value} N/m, not a positive finite number")]
     NotPositive { name: &'static str, value: f64 },
+    #[error(
+        "the von Kármán membrane is a sine series of the simply-supported plate; the plate's basis is {support:?}"
+    )]
+    NotSineSeries {
+        support: crate::model::plate::basis::Support,
+    },
 }
 
 /// The membrane compliance a = A⁻¹ (A16 = A26 = 0) \[m/N\].
@@ -269,6 +275,11 @@ impl VonKarman {
         modes: &[Mode],
         edges: InplaneEdges,
     ) -> Result<VonKarman, MembraneError> {
+        if !basis.is_sine_series() {
+            return Err(MembraneError::NotSineSeries {
+                support: basis.support,
+            });
+        }
         let compliance = MembraneCompliance::of(membrane)?;
         let (a, b) = (basis.length_x_m, basis.length_y_m);
         let distinct = |f: &dyn Fn(&Mode) -> u32| {

@@ -228,10 +228,7 @@ fn the_small_load_limit_is_linear_and_the_membrane_stiffens() {
         .map(|k| {
             crate::model::plate::navier::modal_stiffness_n_per_m3(
                 &section,
-                a,
-                b,
-                k.m,
-                k.n,
+                crate::model::plate::navier::Wavenumbers::of(a, b, k.m, k.n),
                 Default::default(),
             )
         })

@@ -10,6 +10,29 @@
 //! c_mn = ∫∫ ψ_mn dA / ∫∫ ψ_mn² dA = 16/(mnπ²)   (projection of a uniform load)   (23), (24)
 //! A_mn² = 64/(m²n²π⁴)                             (Greenspon's modal term)        (27)
 //! ```
+//!
+//! # What a basis answers
+//! The consumers read a basis only through these methods, and no consumer evaluates a sine of
+//! its own (the membrane of [`crate::model::membrane`] and the retarded kernels of
+//! [`crate::model::fluid::retarded_plate`] are sine series by construction and ask
+//! [`Basis::is_sine_series`] first):
+//! - the shape and its bending fields at a point: [`Basis::shape`], [`Basis::curvatures_at`],
+//!   [`Basis::bending_rows`] (the curvatures and their first derivatives on a grid, for the
+//!   stress field and its equilibrium shear);
+//! - the modal factors: [`Basis::norm_fraction`] (mass and strain energy),
+//!   [`Basis::uniform_load_coefficient`] (the load projection), and Greenspon's term where the
+//!   support has one ([`Basis::greenspon_modal_term_sq`]);
+//! - the separable factors the exact added mass integrates: every shape is X(x)·Y(y), sampled at
+//!   cell centres by [`Basis::axis_factor_at_cell_centres`] (`crate::model::fluid::rayleigh`).
+//!
+//! The plate's stiffness per mode (the Navier matrix, Eqs. (A2)–(A7)) and the rotations per unit
+//! deflection it condenses ([`crate::model::plate::Plate::rotations_per_deflection`]) are
+//! dispatched on the same [`Support`] by [`crate::model::plate::Plate`].
+//!
+//! A basis whose modes couple in the stiffness (Ritz functions for clamped edges) keeps this
+//! contract by solving its in-air eigenproblem first: its modes are then orthogonal in mass and
+//! stiffness, each a sum of separable products, so the per-mode factors stay scalars and the
+//! separable factors become the products' with the eigenvectors as weights.
 
 use std::f64::consts::PI;
 
@@ -49,17 +72,24 @@ pub struct Basis {
     pub length_y_m: f64,
 }
 
-/// Second derivatives of a mode shape at a point: (∂²ψ/∂x², ∂²ψ/∂y², ∂²ψ/∂x∂y) \[1/m²\], and
-/// the first-derivative factors the rotations of FSDT use.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ShapeAt {
-    /// ψ(x, y).
-    pub value: f64,
-    /// sin(αx)·sin(βy) and cos(αx)·cos(βy): the rotation fields ψx = Ψx cos(αx) sin(βy),
-    /// ψy = Ψy sin(αx) cos(βy) have these as their derivative factors.
-    pub sin_sin: f64,
-    pub cos_cos: f64,
+/// One direction of the plate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    X,
+    Y,
 }
+
+/// The FSDT rotation amplitudes of a mode per unit deflection amplitude, (Ψx, Ψy) = (rx, ry)·W
+/// \[1/m\] (Eq. (A1) condensed, [`crate::model::plate::Plate::rotations_per_deflection`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotationsPerDeflection {
+    pub x_per_m: f64,
+    pub y_per_m: f64,
+}
+
+/// Rows of [`Basis::bending_rows`] per grid point: κx, κy, κxy, their x derivatives, their y
+/// derivatives.
+pub const BENDING_ROWS: usize = 9;
 
 impl Basis {
     /// The simply-supported basis of an a × b plate.
@@ -91,13 +121,68 @@ impl Basis {
         }
     }
 
-    /// The shape and its derivative factors at a point (for the FSDT strains of ply stresses).
-    pub fn shape_at(&self, mode: Mode, x_m: f64, y_m: f64) -> ShapeAt {
-        let (alpha, beta) = self.wavenumbers(mode);
-        ShapeAt {
-            value: self.shape(mode, x_m, y_m),
-            sin_sin: (alpha * x_m).sin() * (beta * y_m).sin(),
-            cos_cos: (alpha * x_m).cos() * (beta * y_m).cos(),
+    /// Whether the shapes are the sine series of the Navier solution (the membrane and the
+    /// retarded kernels are built on it and refuse any other basis).
+    pub fn is_sine_series(&self) -> bool {
+        match self.support {
+            Support::SimplySupported => true,
+        }
+    }
+
+    /// The bending curvatures (κx, κy, κxy) = (ψx,x, ψy,y, ψx,y + ψy,x) \[1/m²\] of a mode per
+    /// unit deflection amplitude at a point, its rotation fields ψx = Ψx cos(αx) sin(βy),
+    /// ψy = Ψy sin(αx) cos(βy) of amplitudes `rotations` per unit W.
+    pub fn curvatures_at(
+        &self,
+        mode: Mode,
+        rotations: RotationsPerDeflection,
+        x_m: f64,
+        y_m: f64,
+    ) -> [f64; 3] {
+        match self.support {
+            Support::SimplySupported => {
+                let (alpha, beta) = self.wavenumbers(mode);
+                let (rx, ry) = (rotations.x_per_m, rotations.y_per_m);
+                let ss = (alpha * x_m).sin() * (beta * y_m).sin();
+                let cc = (alpha * x_m).cos() * (beta * y_m).cos();
+                [
+                    -alpha * rx * ss,
+                    -beta * ry * ss,
+                    (beta * rx + alpha * ry) * cc,
+                ]
+            }
+        }
+    }
+
+    /// The curvatures of [`Basis::curvatures_at`] and their derivatives on the grid `xs_m` ×
+    /// `ys_m`, for the modes with their `rotations`: point by point (x slowest), then the
+    /// [`BENDING_ROWS`] rows (κx, κy, κxy; ∂/∂x of the three; ∂/∂y of the three), then one
+    /// value per mode. The trigonometric factors of each direction are evaluated once per
+    /// coordinate and mode.
+    pub fn bending_rows(
+        &self,
+        modes: &[Mode],
+        rotations: &[RotationsPerDeflection],
+        xs_m: &[f64],
+        ys_m: &[f64],
+    ) -> Vec<f64> {
+        match self.support {
+            Support::SimplySupported => sine_bending_rows(self, modes, rotations, xs_m, ys_m),
+        }
+    }
+
+    /// The 1D factor X_m (`Direction::X`) or Y_n of mode number `number`, sampled at the centres
+    /// of `cells` equal cells across the plate (every shape is X(x)·Y(y)).
+    pub fn axis_factor_at_cell_centres(
+        &self,
+        _direction: Direction,
+        number: u32,
+        cells: usize,
+    ) -> Vec<f64> {
+        match self.support {
+            Support::SimplySupported => (0..cells)
+                .map(|k| (number as f64 * PI * (k as f64 + 0.5) / cells as f64).sin())
+                .collect(),
         }
     }
 
@@ -127,6 +212,55 @@ impl Basis {
             }
         }
     }
+}
+
+/// [`Basis::bending_rows`] of the sine series: ψx = rx W cos(αx) sin(βy),
+/// ψy = ry W sin(αx) cos(βy), w = W sin sin.
+fn sine_bending_rows(
+    basis: &Basis,
+    modes: &[Mode],
+    rotations: &[RotationsPerDeflection],
+    xs_m: &[f64],
+    ys_m: &[f64],
+) -> Vec<f64> {
+    let n = modes.len();
+    let wavenumbers: Vec<(f64, f64)> = modes.iter().map(|&m| basis.wavenumbers(m)).collect();
+    // sin and cos of every mode's αx at every grid x (and βy at every grid y), once.
+    let tables = |lengths: &[f64], wavenumber: &dyn Fn(usize) -> f64| -> Vec<Vec<(f64, f64)>> {
+        lengths
+            .iter()
+            .map(|&x| (0..n).map(|k| (wavenumber(k) * x).sin_cos()).collect())
+            .collect()
+    };
+    let x_tables = tables(xs_m, &|k| wavenumbers[k].0);
+    let y_tables = tables(ys_m, &|k| wavenumbers[k].1);
+    let mut weights = Vec::with_capacity(xs_m.len() * ys_m.len() * BENDING_ROWS * n);
+    for x_table in &x_tables {
+        for y_table in &y_tables {
+            let mut rows = vec![vec![0.0; n]; BENDING_ROWS];
+            for k in 0..n {
+                let (alpha, beta) = wavenumbers[k];
+                let (rx, ry) = (rotations[k].x_per_m, rotations[k].y_per_m);
+                let (sx, cx) = x_table[k];
+                let (sy, cy) = y_table[k];
+                // κx, κy, κxy, then their x and y derivatives.
+                let twist = beta * rx + alpha * ry;
+                rows[0][k] = -alpha * rx * sx * sy;
+                rows[1][k] = -beta * ry * sx * sy;
+                rows[2][k] = twist * cx * cy;
+                rows[3][k] = -alpha * alpha * rx * cx * sy;
+                rows[4][k] = -alpha * beta * ry * cx * sy;
+                rows[5][k] = -alpha * twist * sx * cy;
+                rows[6][k] = -alpha * beta * rx * sx * cy;
+                rows[7][k] = -beta * beta * ry * sx * cy;
+                rows[8][k] = -beta * twist * cx * sy;
+            }
+            for row in rows {
+                weights.extend(row);
+            }
+        }
+    }
+    weights
 }
 
 #[cfg(test)]

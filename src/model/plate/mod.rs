@@ -8,11 +8,11 @@ pub mod navier;
 
 use crate::model::fluid::Fluid;
 use crate::model::fluid::added_mass::{AddedMassModel, areal_added_mass_kg_per_m2};
-use crate::model::plate::basis::{Basis, Support};
+use crate::model::plate::basis::{Basis, RotationsPerDeflection, Support};
 pub use crate::model::plate::basis::{Mode, odd_modes};
 use crate::model::plate::laminate::{Laminate, SectionStiffness};
 use crate::model::plate::navier::{
-    flexural_omega_sq_with_rotary_inertia, modal_stiffness_n_per_m3,
+    Wavenumbers, flexural_omega_sq_with_rotary_inertia, modal_stiffness_n_per_m3,
 };
 use crate::model::readings::Reading;
 use std::f64::consts::PI;
@@ -127,14 +127,20 @@ impl Plate {
         match self.support {
             Support::SimplySupported => flexural_omega_sq_with_rotary_inertia(
                 section,
-                self.length_x_m,
-                self.length_y_m,
-                mode.m,
-                mode.n,
+                self.wavenumbers(mode),
                 self.reading.twist_coupling,
                 translational_mass_kg_per_m2,
                 self.rotary_inertia_kg(),
             ),
+        }
+    }
+
+    /// The wavenumbers of a sine mode of this plate's basis, for the Navier stiffness.
+    fn wavenumbers(&self, mode: Mode) -> Wavenumbers {
+        let (alpha_per_m, beta_per_m) = self.basis().wavenumbers(mode);
+        Wavenumbers {
+            alpha_per_m,
+            beta_per_m,
         }
     }
 
@@ -180,10 +186,7 @@ impl Plate {
         match self.support {
             Support::SimplySupported => modal_stiffness_n_per_m3(
                 section,
-                self.length_x_m,
-                self.length_y_m,
-                mode.m,
-                mode.n,
+                self.wavenumbers(mode),
                 self.reading.twist_coupling,
             ),
         }
@@ -191,16 +194,29 @@ impl Plate {
 
     /// The 3 × 3 Navier stiffness of a mode, rows (W, Ψx, Ψy) (Eqs. (A2)–(A7)).
     pub fn navier_matrix(&self, mode: Mode) -> [[f64; 3]; 3] {
+        self.navier_matrix_of(&self.section(), mode)
+    }
+
+    fn navier_matrix_of(&self, section: &SectionStiffness, mode: Mode) -> [[f64; 3]; 3] {
         match self.support {
             Support::SimplySupported => crate::model::plate::navier::navier_matrix(
-                &self.section(),
-                self.length_x_m,
-                self.length_y_m,
-                mode.m,
-                mode.n,
+                section,
+                self.wavenumbers(mode),
                 self.reading.twist_coupling,
             ),
         }
+    }
+
+    /// The rotations per unit deflection (Ψx, Ψy) = R_mn·W_mn of a mode, condensed from its
+    /// Navier matrix with the plate's `section` (Eq. (A1)).
+    pub fn rotations_per_deflection(
+        &self,
+        section: &SectionStiffness,
+        mode: Mode,
+    ) -> RotationsPerDeflection {
+        let k = self.navier_matrix_of(section, mode);
+        let (x_per_m, y_per_m) = crate::model::plate::navier::rotations_per_deflection(&k);
+        RotationsPerDeflection { x_per_m, y_per_m }
     }
 
     /// Mf_mn \[kg/m²\], Eq. (26) or (28).

@@ -16,17 +16,32 @@ use crate::model::plate::laminate::SectionStiffness;
 use crate::model::readings::TwistCoupling;
 use std::f64::consts::PI;
 
+/// The wavenumbers (α, β) = (mπ/a, nπ/b) \[1/m\] of a sine mode (m, n) of an a × b plate, what
+/// the Navier stiffness of Eqs. (A2)–(A7) depends on ([`crate::model::plate::basis::Basis`]
+/// gives them for the plate's modes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wavenumbers {
+    pub alpha_per_m: f64,
+    pub beta_per_m: f64,
+}
+
+impl Wavenumbers {
+    /// (mπ/a, nπ/b).
+    pub fn of(length_x_m: f64, length_y_m: f64, m: u32, n: u32) -> Wavenumbers {
+        Wavenumbers {
+            alpha_per_m: m as f64 * PI / length_x_m,
+            beta_per_m: n as f64 * PI / length_y_m,
+        }
+    }
+}
+
 /// The 3×3 FSDT Navier stiffness of mode (m, n), rows (W, Ψx, Ψy).
 pub fn navier_matrix(
     s: &SectionStiffness,
-    length_x_m: f64,
-    length_y_m: f64,
-    m: u32,
-    n: u32,
+    k: Wavenumbers,
     coupling: TwistCoupling,
 ) -> [[f64; 3]; 3] {
-    let alpha = m as f64 * PI / length_x_m;
-    let beta = n as f64 * PI / length_y_m;
+    let (alpha, beta) = (k.alpha_per_m, k.beta_per_m);
     let k11 = s.a44_n_per_m * beta * beta + s.a55_n_per_m * alpha * alpha;
     let k12 = s.a55_n_per_m * alpha;
     let k13 = s.a44_n_per_m * beta;
@@ -48,28 +63,22 @@ pub fn navier_matrix(
 /// the form used here does not (see the tests).
 pub fn modal_stiffness_n_per_m3(
     s: &SectionStiffness,
-    length_x_m: f64,
-    length_y_m: f64,
-    m: u32,
-    n: u32,
+    k: Wavenumbers,
     coupling: TwistCoupling,
 ) -> f64 {
-    condensed_stiffness_n_per_m3(s, length_x_m, length_y_m, m, n, coupling, 0.0)
+    condensed_stiffness_n_per_m3(s, k, coupling, 0.0)
 }
 
 /// The rotations condensed out at a given rotatory inertia load: (A1) with the bending block B
 /// shifted by −`rotary_shift_n_per_m` (= ω²·I2), so that `shift = 0` is Eq. (A1) itself.
 fn condensed_stiffness_n_per_m3(
     s: &SectionStiffness,
-    length_x_m: f64,
-    length_y_m: f64,
-    m: u32,
-    n: u32,
+    k: Wavenumbers,
     coupling: TwistCoupling,
     rotary_shift_n_per_m: f64,
 ) -> f64 {
-    let k = navier_matrix(s, length_x_m, length_y_m, m, n, coupling);
-    let d = [m as f64 * PI / length_x_m, n as f64 * PI / length_y_m];
+    let d = [k.alpha_per_m, k.beta_per_m];
+    let k = navier_matrix(s, k, coupling);
     let b = [
         [k[1][1] - s.a55_n_per_m - rotary_shift_n_per_m, k[1][2]],
         [k[1][2], k[2][2] - s.a44_n_per_m - rotary_shift_n_per_m],
@@ -92,28 +101,15 @@ fn condensed_stiffness_n_per_m3(
 /// is m0 = ms (in air) or ms + Mf (in water, the added mass acting on w alone);
 /// `rotary_inertia_kg` is I2 = ρh³/12 per unit area. The iteration starts from Eq. (A1)'s root
 /// and contracts by about I2·k²/m0 ≈ (kh)²/12 per step.
-#[allow(clippy::too_many_arguments)]
 pub fn flexural_omega_sq_with_rotary_inertia(
     s: &SectionStiffness,
-    length_x_m: f64,
-    length_y_m: f64,
-    m: u32,
-    n: u32,
+    k: Wavenumbers,
     coupling: TwistCoupling,
     translational_mass_kg_per_m2: f64,
     rotary_inertia_kg: f64,
 ) -> f64 {
-    let stiffness = |lambda: f64| {
-        condensed_stiffness_n_per_m3(
-            s,
-            length_x_m,
-            length_y_m,
-            m,
-            n,
-            coupling,
-            lambda * rotary_inertia_kg,
-        )
-    };
+    let stiffness =
+        |lambda: f64| condensed_stiffness_n_per_m3(s, k, coupling, lambda * rotary_inertia_kg);
     let mut lambda = stiffness(0.0) / translational_mass_kg_per_m2;
     for _ in 0..200 {
         let next = stiffness(lambda) / translational_mass_kg_per_m2;
@@ -129,13 +125,10 @@ pub fn flexural_omega_sq_with_rotary_inertia(
 /// Eq. (A1) evaluated literally, kept to verify [`modal_stiffness_n_per_m3`].
 pub fn modal_stiffness_a1_literal_n_per_m3(
     s: &SectionStiffness,
-    length_x_m: f64,
-    length_y_m: f64,
-    m: u32,
-    n: u32,
+    k: Wavenumbers,
     coupling: TwistCoupling,
 ) -> f64 {
-    let k = navier_matrix(s, length_x_m, length_y_m, m, n, coupling);
+    let k = navier_matrix(s, k, coupling);
     let (k11, k12, k13, k22, k23, k33) = (k[0][0], k[0][1], k[0][2], k[1][1], k[1][2], k[2][2]);
     k11 + (2.0 * k12 * k23 * k13 - k12 * k12 * k33 - k13 * k13 * k22) / (k22 * k33 - k23 * k23)
 }
@@ -170,7 +163,7 @@ mod tests {
         let ms = rho * h;
         let d = e * h.powi(3) / (12.0 * (1.0 - nu * nu));
         for (m, n) in [(1, 1), (1, 3), (3, 1), (3, 3)] {
-            let k = modal_stiffness_n_per_m3(&s, a, b, m, n, TwistCoupling::Reddy);
+            let k = modal_stiffness_n_per_m3(&s, Wavenumbers::of(a, b, m, n), TwistCoupling::Reddy);
             let omega = (k / ms).sqrt();
             let classical =
                 PI * PI * ((m * m) as f64 / (a * a) + (n * n) as f64 / (b * b)) * (d / ms).sqrt();
@@ -189,8 +182,13 @@ mod tests {
         for s in [cfrp, steel] {
             for (m, n) in [(1, 1), (1, 3), (3, 1), (3, 3), (7, 5)] {
                 for coupling in [TwistCoupling::Reddy, TwistCoupling::AsPrinted] {
-                    let a = modal_stiffness_n_per_m3(&s, 0.1, 0.13, m, n, coupling);
-                    let b = modal_stiffness_a1_literal_n_per_m3(&s, 0.1, 0.13, m, n, coupling);
+                    let a =
+                        modal_stiffness_n_per_m3(&s, Wavenumbers::of(0.1, 0.13, m, n), coupling);
+                    let b = modal_stiffness_a1_literal_n_per_m3(
+                        &s,
+                        Wavenumbers::of(0.1, 0.13, m, n),
+                        coupling,
+                    );
                     assert!(
                         (a / b - 1.0).abs() < 1e-10,
                         "({m},{n}) {coupling:?}: {a} vs {b}"
@@ -206,18 +204,19 @@ mod tests {
         let s = crate::model::fixtures::steel_laminate(0.0011995968713102757)
             .section_stiffness(5.0 / 6.0);
         let a = 0.9153989090257484;
-        let k13 = modal_stiffness_n_per_m3(&s, a, a, 1, 3, TwistCoupling::Reddy);
-        let k31 = modal_stiffness_n_per_m3(&s, a, a, 3, 1, TwistCoupling::Reddy);
+        let k13 = modal_stiffness_n_per_m3(&s, Wavenumbers::of(a, a, 1, 3), TwistCoupling::Reddy);
+        let k31 = modal_stiffness_n_per_m3(&s, Wavenumbers::of(a, a, 3, 1), TwistCoupling::Reddy);
         assert!((k13 / k31 - 1.0).abs() < 1e-13, "{}", k13 / k31 - 1.0);
     }
 
     #[test]
     fn static_condensation_equals_schur_complement_by_elimination() {
         let s = crate::model::fixtures::steel_section();
-        let k = navier_matrix(&s, 0.1, 0.13, 3, 1, TwistCoupling::Reddy);
+        let k = navier_matrix(&s, Wavenumbers::of(0.1, 0.13, 3, 1), TwistCoupling::Reddy);
         let (px, py) = rotations_per_deflection(&k);
         let by_elimination = k[0][0] + k[0][1] * px + k[0][2] * py;
-        let kmn = modal_stiffness_n_per_m3(&s, 0.1, 0.13, 3, 1, TwistCoupling::Reddy);
+        let kmn =
+            modal_stiffness_n_per_m3(&s, Wavenumbers::of(0.1, 0.13, 3, 1), TwistCoupling::Reddy);
         crate::assert_rel!(by_elimination, kmn, 1e-12);
     }
 
@@ -231,14 +230,21 @@ mod tests {
             let (a, b) = (0.1, 0.13);
             let s = crate::model::fixtures::steel_laminate(h).section_stiffness(5.0 / 6.0);
             let (m0, i2) = (rho * h, rho * h.powi(3) / 12.0);
-            let k = navier_matrix(&s, a, b, m, n, TwistCoupling::Reddy);
-            let root =
-                flexural_omega_sq_with_rotary_inertia(&s, a, b, m, n, TwistCoupling::Reddy, m0, i2);
+            let k = navier_matrix(&s, Wavenumbers::of(a, b, m, n), TwistCoupling::Reddy);
+            let root = flexural_omega_sq_with_rotary_inertia(
+                &s,
+                Wavenumbers::of(a, b, m, n),
+                TwistCoupling::Reddy,
+                m0,
+                i2,
+            );
             let scale = Vector3::new(m0, i2, i2).map(|x| 1.0 / x.sqrt());
             let kk = Matrix3::from_fn(|i, j| k[i][j] * scale[i] * scale[j]);
             let lowest = kk.symmetric_eigenvalues().min();
             crate::assert_rel!(root, lowest, 1e-9);
-            let condensed = modal_stiffness_n_per_m3(&s, a, b, m, n, TwistCoupling::Reddy) / m0;
+            let condensed =
+                modal_stiffness_n_per_m3(&s, Wavenumbers::of(a, b, m, n), TwistCoupling::Reddy)
+                    / m0;
             assert!(root < condensed, "h {h} ({m},{n}): {root} vs {condensed}");
         }
     }
@@ -246,8 +252,10 @@ mod tests {
     #[test]
     fn square_isotropic_plate_is_symmetric_in_mode_indices() {
         let s = crate::model::fixtures::steel_section();
-        let k13 = modal_stiffness_n_per_m3(&s, 0.1, 0.1, 1, 3, TwistCoupling::Reddy);
-        let k31 = modal_stiffness_n_per_m3(&s, 0.1, 0.1, 3, 1, TwistCoupling::Reddy);
+        let k13 =
+            modal_stiffness_n_per_m3(&s, Wavenumbers::of(0.1, 0.1, 1, 3), TwistCoupling::Reddy);
+        let k31 =
+            modal_stiffness_n_per_m3(&s, Wavenumbers::of(0.1, 0.1, 3, 1), TwistCoupling::Reddy);
         crate::assert_rel!(k13, k31, 1e-12);
     }
 }

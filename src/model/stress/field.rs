@@ -79,7 +79,7 @@ struct FaceMaps {
 
 /// Rows of the field per grid point: (κx, κy, κxy), then (κx,x, κy,x, κxy,x, κx,y, κy,y,
 /// κxy,y) for the equilibrium of the transverse shear.
-const FIELD_ROWS: usize = 9;
+const FIELD_ROWS: usize = crate::model::plate::basis::BENDING_ROWS;
 
 /// The map from the curvature derivatives (κx,x, κy,x, κxy,x, κx,y, κy,y, κxy,y) to the
 /// transverse shear at `face` by equilibrium through the thickness (module doc), in the plate
@@ -184,46 +184,11 @@ impl StressField {
         let (xs_m, ys_m) = (grid(plate.length_x_m), grid(plate.length_y_m));
         let modes = odd_modes(per_direction);
         let section = plate.section();
-        // Per mode: (α, β, rx, ry).
-        let per_mode: Vec<(f64, f64, f64, f64)> = modes
+        let rotations: Vec<_> = modes
             .iter()
-            .map(|&mode| crate::model::stress::condensed_rotations(plate, &section, mode))
+            .map(|&mode| plate.rotations_per_deflection(&section, mode))
             .collect();
-        let n = modes.len();
-        // sin and cos of every mode's αx at every grid x (and βy at every grid y), once.
-        let tables = |lengths: &[f64], wavenumber: &dyn Fn(usize) -> f64| -> Vec<Vec<(f64, f64)>> {
-            lengths
-                .iter()
-                .map(|&x| (0..n).map(|k| (wavenumber(k) * x).sin_cos()).collect())
-                .collect()
-        };
-        let x_tables = tables(&xs_m, &|k| per_mode[k].0);
-        let y_tables = tables(&ys_m, &|k| per_mode[k].1);
-        let mut weights = Vec::with_capacity(xs_m.len() * ys_m.len() * FIELD_ROWS * n);
-        for x_table in &x_tables {
-            for y_table in &y_tables {
-                let mut rows = vec![vec![0.0; n]; FIELD_ROWS];
-                for (k, &(alpha, beta, rx, ry)) in per_mode.iter().enumerate() {
-                    let (sx, cx) = x_table[k];
-                    let (sy, cy) = y_table[k];
-                    // ψx = rx W cos(αx) sin(βy), ψy = ry W sin(αx) cos(βy), w = W sin sin:
-                    // κx, κy, κxy, then their x and y derivatives.
-                    let twist = beta * rx + alpha * ry;
-                    rows[0][k] = -alpha * rx * sx * sy;
-                    rows[1][k] = -beta * ry * sx * sy;
-                    rows[2][k] = twist * cx * cy;
-                    rows[3][k] = -alpha * alpha * rx * cx * sy;
-                    rows[4][k] = -alpha * beta * ry * cx * sy;
-                    rows[5][k] = -alpha * twist * sx * cy;
-                    rows[6][k] = -alpha * beta * rx * sx * cy;
-                    rows[7][k] = -beta * beta * ry * sx * cy;
-                    rows[8][k] = -beta * twist * cx * sy;
-                }
-                for row in rows {
-                    weights.extend(row);
-                }
-            }
-        }
+        let weights = plate.basis().bending_rows(&modes, &rotations, &xs_m, &ys_m);
         let laminate = &plate.laminate;
         let z = laminate.interfaces_m();
         // Both faces of every ply, but an interface between two plies of the same angle once
@@ -297,7 +262,7 @@ impl StressField {
         Ok(StressField {
             xs_m,
             ys_m,
-            modes: n,
+            modes: modes.len(),
             weights,
             faces,
             maps,

@@ -12,7 +12,6 @@
 pub mod failure;
 pub mod field;
 
-use crate::model::plate::navier::{navier_matrix, rotations_per_deflection};
 use crate::model::plate::{Plate, odd_modes};
 
 /// The in-plane stresses at one point per unit modal amplitude \[Pa/m\], one weight per mode of
@@ -64,40 +63,15 @@ pub fn stress_weights_in_ply(
         tau_xy: Vec::new(),
     };
     for mode in odd_modes(per_direction) {
-        let (alpha, beta, rx, ry) = condensed_rotations(plate, &section, mode);
-        let at = basis.shape_at(mode, x_m, y_m);
-        let (ss, cc) = (at.sin_sin, at.cos_cos);
-        let strain = [
-            -z_m * alpha * rx * ss,
-            -z_m * beta * ry * ss,
-            z_m * (beta * rx + alpha * ry) * cc,
-        ];
+        let rotations = plate.rotations_per_deflection(&section, mode);
+        let curvature = basis.curvatures_at(mode, rotations, x_m, y_m);
+        let strain = curvature.map(|kappa| z_m * kappa);
         let sigma = |i: usize| (0..3).map(|j| q[i][j] * strain[j]).sum::<f64>();
         w.sigma_x.push(sigma(0));
         w.sigma_y.push(sigma(1));
         w.tau_xy.push(sigma(2));
     }
     w
-}
-
-/// The wavenumbers (α, β) of `mode` and its condensed rotations per unit deflection (rx, ry)
-/// \[1/m\]: (Ψx, Ψy) = (rx, ry)·W_mn, Eq. (A1) with the plate's `section`.
-pub fn condensed_rotations(
-    plate: &Plate,
-    section: &crate::model::plate::laminate::SectionStiffness,
-    mode: crate::model::plate::Mode,
-) -> (f64, f64, f64, f64) {
-    let (alpha, beta) = plate.basis().wavenumbers(mode);
-    let k = navier_matrix(
-        section,
-        plate.length_x_m,
-        plate.length_y_m,
-        mode.m,
-        mode.n,
-        plate.reading.twist_coupling,
-    );
-    let (rx, ry) = rotations_per_deflection(&k);
-    (alpha, beta, rx, ry)
 }
 
 /// The weights of [`stress_weights_in_ply`] turned into the ply's axes: (σ1, σ2, τ12) per W,

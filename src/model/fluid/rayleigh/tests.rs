@@ -1,4 +1,5 @@
 use super::*;
+use crate::model::plate::basis::Support;
 
 fn square(a: f64) -> Basis {
     Basis {
@@ -157,7 +158,7 @@ fn the_streamed_kernel_pass_is_the_whole_product() {
 fn fft_correlations_equal_the_direct_sums() {
     let shapes: Vec<Vec<f64>> = [1, 3, 7, 23]
         .iter()
-        .map(|&m| factor(Support::SimplySupported, m, 253))
+        .map(|&m| square(1.0).axis_factor_at_cell_centres(Direction::X, m, 253))
         .chain(std::iter::once(
             (0..253).map(|k| (k as f64).sqrt()).collect(),
         ))

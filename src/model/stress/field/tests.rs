@@ -157,8 +157,8 @@ fn recovered_shear_vanishes_on_the_faces_and_is_the_parabola_of_the_shear_force(
             .into_iter()
             .zip(&w)
             .map(|(mode, wi)| {
-                let (alpha, beta, rx, _) =
-                    crate::model::stress::condensed_rotations(&plate, &section, mode);
+                let (alpha, beta) = plate.basis().wavenumbers(mode);
+                let rx = plate.rotations_per_deflection(&section, mode).x_per_m;
                 (rx + alpha) * (alpha * x).cos() * (beta * y).sin() * wi
             })
             .sum();
