@@ -22,7 +22,7 @@ use crate::model::fluid::added_mass::AddedMassModel;
 use crate::model::fluid::rayleigh::ModalAddedMass;
 use crate::model::load::incident::IncidentWave;
 use crate::model::membrane::{InplaneEdges, MembraneError, VonKarman};
-use crate::model::plate::{Mode, Plate, odd_modes};
+use crate::model::plate::{Mode, Plate};
 use nalgebra::DMatrix;
 
 mod finite;
@@ -192,7 +192,7 @@ impl ModalSystem {
         per_direction: u32,
         added_mass: AddedMassModel,
     ) -> ModalSystem {
-        let plate_modes = odd_modes(per_direction);
+        let plate_modes = plate.modes(per_direction);
         // The exact added mass is computed once for the whole mode set.
         let exact = matches!(
             added_mass,

@@ -18,7 +18,7 @@ use crate::model::daa1::ModalSystem;
 use crate::model::fluid::Fluid;
 use crate::model::fluid::added_mass::AddedMassModel;
 use crate::model::load::incident::IncidentWave;
-use crate::model::plate::{MIN_DECAY_OVER_T0, Plate, odd_modes};
+use crate::model::plate::{MIN_DECAY_OVER_T0, Plate};
 use crate::model::taylor::{cavitation_time_s, impulse_reduction_factor};
 
 /// `solver.approach`: which model answers a run.
@@ -271,7 +271,8 @@ pub fn two_step(
     let ms = plate.areal_mass_kg_per_m2();
     let vi = stage_one(fluid, wave, ms)?.impulsive_velocity_m_per_s;
     let basis = plate.basis();
-    let modes: Vec<(f64, f64, f64, f64)> = odd_modes(per_direction)
+    let modes: Vec<(f64, f64, f64, f64)> = plate
+        .modes(per_direction)
         .into_iter()
         .map(|mode| {
             let k = plate.modal_stiffness_n_per_m3(mode);

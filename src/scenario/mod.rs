@@ -110,7 +110,7 @@ impl RetardedStructure {
             } => crate::model::fluid::retarded_plate::baffled_plate_system(
                 fluid,
                 plate,
-                &crate::model::plate::basis::odd_modes(*modes_per_direction),
+                &plate.modes(*modes_per_direction),
                 dt_s,
             ),
         }

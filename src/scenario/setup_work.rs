@@ -18,7 +18,7 @@ impl Scenario {
         else {
             return Ok(());
         };
-        let modes = crate::model::plate::basis::odd_modes(*modes_per_direction);
+        let modes = plate.modes(*modes_per_direction);
         let n = modes.len() as f64;
         let states = if plate.rotary_inertia { 3.0 * n } else { n };
         let exact = matches!(

@@ -210,7 +210,7 @@ fn stress_field(inputs: &SweepInputs) -> Result<Option<StressField>, SweepError>
             crate::model::membrane::VonKarman::new(
                 &inputs.plate.basis(),
                 &inputs.plate.laminate.membrane_stiffness(),
-                &crate::model::plate::basis::odd_modes(inputs.modes_per_direction),
+                &inputs.plate.modes(inputs.modes_per_direction),
                 edges,
             )
             .map_err(crate::model::stress::field::StressFieldError::from)?,
@@ -310,7 +310,9 @@ pub fn with_fastest_stepping<'a>(inputs: &SweepInputs<'a>) -> SweepInputs<'a> {
 fn steps_per_interval(inputs: &SweepInputs, steps: u64) -> u64 {
     let solver = &inputs.solver;
     // In air, ω² = K_mn/ms (Eq. (18)); the slowest of the scenario's modes.
-    let slowest = crate::model::plate::basis::odd_modes(inputs.modes_per_direction)
+    let slowest = inputs
+        .plate
+        .modes(inputs.modes_per_direction)
         .iter()
         .map(|&m| {
             (inputs.plate.modal_stiffness_n_per_m3(m) / inputs.plate.areal_mass_kg_per_m2()).sqrt()
@@ -340,7 +342,7 @@ pub fn run(
         crate::model::fluid::rayleigh::modal_added_mass(
             &inputs.fluid,
             &inputs.plate.basis(),
-            &crate::model::plate::basis::odd_modes(inputs.modes_per_direction),
+            &inputs.plate.modes(inputs.modes_per_direction),
         )
     };
     let needs_exact = matches!(

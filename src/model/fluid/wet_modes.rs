@@ -14,7 +14,7 @@
 use crate::model::fluid::Fluid;
 use crate::model::fluid::rayleigh::{ModalAddedMass, modal_added_mass};
 use crate::model::plate::Plate;
-use crate::model::plate::basis::{Mode, odd_modes};
+use crate::model::plate::basis::Mode;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -33,7 +33,7 @@ pub struct WetMode {
 /// The coupled wet modes of the M × M odd modes of `plate`, sorted by frequency. `None` if the
 /// mass matrix is not positive definite (it is, for any physical plate).
 pub fn coupled_wet_modes(plate: &Plate, fluid: &Fluid, per_direction: u32) -> Option<Vec<WetMode>> {
-    let modes = odd_modes(per_direction);
+    let modes = plate.modes(per_direction);
     wet_modes_with(plate, &modal_added_mass(fluid, &plate.basis(), &modes))
 }
 
@@ -191,7 +191,7 @@ mod tests {
         let plate = paper.steel_plate(crate::paper::THICK_SIDE_M);
         let rotary = plate.clone().with_rotary_inertia(true);
         let fluid = Fluid::SEA_WATER;
-        let modes = odd_modes(3);
+        let modes = crate::model::plate::odd_modes(3);
         let full = modal_added_mass(&fluid, &plate.basis(), &modes);
         let mut diagonal = full.clone();
         for i in 0..modes.len() {

@@ -101,6 +101,14 @@ impl Basis {
         }
     }
 
+    /// The modes of `per_direction` terms per direction, in the order of every modal vector
+    /// (the bi-symmetric odd modes, [`odd_modes`], for the sine series).
+    pub fn modes(&self, per_direction: u32) -> Vec<Mode> {
+        match self.support {
+            Support::SimplySupported => odd_modes(per_direction),
+        }
+    }
+
     /// The wavenumbers (α, β) = (mπ/a, nπ/b) \[1/m\] of a mode.
     pub fn wavenumbers(&self, mode: Mode) -> (f64, f64) {
         match self.support {

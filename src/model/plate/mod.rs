@@ -150,6 +150,11 @@ impl Plate {
         self
     }
 
+    /// The plate's modes of `per_direction` terms per direction ([`Basis::modes`]).
+    pub fn modes(&self, per_direction: u32) -> Vec<Mode> {
+        self.basis().modes(per_direction)
+    }
+
     /// The modal basis of this plate's support.
     pub fn basis(&self) -> Basis {
         Basis {
@@ -259,7 +264,7 @@ pub struct ModeFrequencies {
 
 /// Frequencies of the M × M odd modes (Table 3 layout for M = 2).
 pub fn mode_frequencies(plate: &Plate, fluid: &Fluid, per_direction: u32) -> Vec<ModeFrequencies> {
-    let modes = odd_modes(per_direction);
+    let modes = plate.modes(per_direction);
     // The exact uncoupled added mass of the whole set at once (one grid for all modes; its
     // diagonal only).
     let exact = crate::model::fluid::rayleigh::diagonal_added_mass(fluid, &plate.basis(), &modes);

@@ -27,7 +27,7 @@
 //! every shear height inside the plate, as one more failure mode of the same verdict.
 
 use crate::model::membrane::{ForceTables, MembraneCompliance, VonKarman};
-use crate::model::plate::{Plate, odd_modes};
+use crate::model::plate::Plate;
 use crate::model::stress::failure::{
     FailureCriterion, FailureError, FailureIndex, FailureMode, LaminaStrengths, PlyStress,
     PreparedCriterion,
@@ -182,7 +182,7 @@ impl StressField {
                 .collect()
         };
         let (xs_m, ys_m) = (grid(plate.length_x_m), grid(plate.length_y_m));
-        let modes = odd_modes(per_direction);
+        let modes = plate.modes(per_direction);
         let section = plate.section();
         let rotations: Vec<_> = modes
             .iter()
@@ -529,7 +529,8 @@ pub fn static_centre_and_corner(plate: &Plate, per_direction: u32, pressure_pa: 
     );
     let basis = plate.basis();
     let (a, b) = (plate.length_x_m / 2.0, plate.length_y_m / 2.0);
-    let deflection: f64 = odd_modes(per_direction)
+    let deflection: f64 = plate
+        .modes(per_direction)
         .into_iter()
         .zip(&w)
         .map(|(mode, wi)| basis.shape(mode, a, b) * wi)

@@ -12,10 +12,10 @@
 pub mod failure;
 pub mod field;
 
-use crate::model::plate::{Plate, odd_modes};
+use crate::model::plate::Plate;
 
 /// The in-plane stresses at one point per unit modal amplitude \[Pa/m\], one weight per mode of
-/// `odd_modes(per_direction)`, in the plate axes: σ(x, y, z) = Σ_mn weight_mn · W_mn.
+/// `plate.modes(per_direction)`, in the plate axes: σ(x, y, z) = Σ_mn weight_mn · W_mn.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StressWeights {
     pub sigma_x: Vec<f64>,
@@ -62,7 +62,7 @@ pub fn stress_weights_in_ply(
         sigma_y: Vec::new(),
         tau_xy: Vec::new(),
     };
-    for mode in odd_modes(per_direction) {
+    for mode in plate.modes(per_direction) {
         let rotations = plate.rotations_per_deflection(&section, mode);
         let curvature = basis.curvatures_at(mode, rotations, x_m, y_m);
         let strain = curvature.map(|kappa| z_m * kappa);
@@ -146,7 +146,7 @@ fn ply_at(plate: &Plate, z_m: f64) -> Option<usize> {
 }
 
 /// Weights (σ11 per W, σ22 per W) \[Pa/m\] in the axes of the ply that holds z, one per mode of
-/// `odd_modes(per_direction)`, at (x, y, z). `None` if z lies outside the plate.
+/// `plate.modes(per_direction)`, at (x, y, z). `None` if z lies outside the plate.
 pub fn ply_stress_weights(
     plate: &Plate,
     per_direction: u32,
@@ -171,14 +171,15 @@ pub fn von_mises_pa(sigma_x_pa: f64, sigma_y_pa: f64, tau_xy_pa: f64) -> f64 {
 
 /// The static modal amplitudes W_mn \[m\] of the plate in air under a uniform pressure q:
 /// W_mn = c_mn q / K_mn (Eqs. (23)–(24) and (A1) with no inertia), one per mode of
-/// `odd_modes(per_direction)`: the Navier solution.
+/// `plate.modes(per_direction)`: the Navier solution.
 pub fn static_uniform_pressure_amplitudes_m(
     plate: &Plate,
     per_direction: u32,
     pressure_pa: f64,
 ) -> Vec<f64> {
     let basis = plate.basis();
-    odd_modes(per_direction)
+    plate
+        .modes(per_direction)
         .into_iter()
         .map(|mode| {
             basis.uniform_load_coefficient(mode) * pressure_pa

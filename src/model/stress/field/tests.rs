@@ -153,7 +153,7 @@ fn recovered_shear_vanishes_on_the_faces_and_is_the_parabola_of_the_shear_force(
     let mut largest = 0.0f64;
     for point in 0..field.points() {
         let (x, y) = field.point_m(point);
-        let gamma_xz: f64 = odd_modes(m)
+        let gamma_xz: f64 = crate::model::plate::odd_modes(m)
             .into_iter()
             .zip(&w)
             .map(|(mode, wi)| {
