@@ -6,10 +6,14 @@
 //! accumulators (the first group writes them), from which [`Blocked::advance`] forms the probe
 //! deflection, velocity, scattered pressure, acceleration and strain energy.
 //!
-//! Each lane computes its mode's update in the very expression order of
-//! [`super::nsfd::update`] and [`super::exact::update`], with separate multiplies and adds (no
-//! FMA: Rust does not contract, and the intrinsics used are plain multiplies and adds), so
-//! every modal state is bit-identical to the mode-by-mode steppers' (tested). Only the sums over
+//! Each lane runs its mode's update through the very functions [`super::nsfd::update`] and
+//! [`super::exact::update`], generic over [`super::real::Real`], which the vector types
+//! implement (`blocked/kernels.rs`), with separate multiplies and adds (no FMA: Rust does not
+//! contract, and the intrinsics used are plain multiplies and adds), so every modal state is
+//! bit-identical to the mode-by-mode steppers' (tested:
+//! `blocked_states_are_the_steppers_states_bit_for_bit` and
+//! `every_instruction_set_gives_the_same_bits` in `blocked/tests.rs`), and the operation counts
+//! of [`super::real::count`] are the SIMD path's too. Only the sums over
 //! modes are taken in another order (lanes, then groups, then threads), which changes the
 //! outputs by rounding.
 //!

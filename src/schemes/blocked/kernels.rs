@@ -1,9 +1,14 @@
 //! The group kernels, generic over a vector of lanes ([`Lanes`]); the widest the CPU has is
-//! picked at run time.
+//! picked at run time. A vector of lanes is a [`Real`], so each lane runs the scalar scheme's
+//! own per-mode update ([`crate::schemes::nsfd::update`], [`crate::schemes::exact::update`]):
+//! the formulas have one source, and the operation counts of [`crate::schemes::real::count`]
+//! are those of every lane.
 use super::{A, ENERGY, GROUP, GroupArgs, HALF_GROUP, OUTPUT_TERMS, P, V, W};
+use crate::schemes::nsfd::{ModeCoefficients, ModeState};
+use crate::schemes::real::Real;
 
-/// A vector of `L` f64 lanes: loads, stores, splats, and lane-wise ×, +, −.
-pub trait Lanes: Copy {
+/// A vector of `L` f64 lanes: the lane-wise arithmetic of [`Real`], and loads, stores and splats.
+pub trait Lanes: Real {
     const L: usize;
     /// # Safety
     /// `p` points to `L` readable f64, and the CPU has the vector's instructions.
@@ -11,10 +16,9 @@ pub trait Lanes: Copy {
     /// # Safety
     /// `p` points to `L` writable f64, and the CPU has the vector's instructions.
     unsafe fn store(self, p: *mut f64);
+    /// # Safety
+    /// The CPU has the vector's instructions.
     unsafe fn splat(x: f64) -> Self;
-    unsafe fn mul(self, o: Self) -> Self;
-    unsafe fn add(self, o: Self) -> Self;
-    unsafe fn sub(self, o: Self) -> Self;
 }
 
 impl Lanes for f64 {
@@ -31,60 +35,86 @@ impl Lanes for f64 {
     unsafe fn splat(x: f64) -> f64 {
         x
     }
-    #[inline(always)]
-    unsafe fn mul(self, o: f64) -> f64 {
-        self * o
-    }
-    #[inline(always)]
-    unsafe fn add(self, o: f64) -> f64 {
-        self + o
-    }
-    #[inline(always)]
-    unsafe fn sub(self, o: f64) -> f64 {
-        self - o
-    }
 }
 
 #[cfg(target_arch = "x86_64")]
 pub(super) mod x86 {
     use super::Lanes;
+    use crate::schemes::real::Real;
     use std::arch::x86_64::*;
+    use std::ops::{Add, Div, Mul, Neg, Sub};
 
-    // Only ever called from the `#[target_feature]` kernels below, after
-    // `is_x86_feature_detected!` confirmed the instructions.
-    /// `Lanes` for one x86 vector type, from its intrinsics.
+    /// One x86 vector of f64 lanes with the arithmetic of [`Real`], from its intrinsics.
+    ///
+    /// A value is made only by the unsafe [`Lanes::load`] and [`Lanes::splat`], whose callers
+    /// promise the CPU has the instructions, and only inside the `#[target_feature]` kernels
+    /// below (after `is_x86_feature_detected!`); so holding one proves the instructions are
+    /// there, and its arithmetic is safe.
     macro_rules! lanes {
-        ($t:ty, $l:expr, $load:ident, $store:ident, $set1:ident, $mul:ident, $add:ident, $sub:ident) => {
-            impl Lanes for $t {
+        ($name:ident, $t:ty, $l:expr, $load:ident, $store:ident, $set1:ident,
+         $mul:ident, $add:ident, $sub:ident, $div:ident) => {
+            #[derive(Clone, Copy)]
+            pub struct $name($t);
+            impl Add for $name {
+                type Output = $name;
+                #[inline(always)]
+                fn add(self, o: $name) -> $name {
+                    // SAFETY: a value exists only where the CPU has the instructions (above).
+                    $name(unsafe { $add(self.0, o.0) })
+                }
+            }
+            impl Sub for $name {
+                type Output = $name;
+                #[inline(always)]
+                fn sub(self, o: $name) -> $name {
+                    // SAFETY: as for `add`.
+                    $name(unsafe { $sub(self.0, o.0) })
+                }
+            }
+            impl Mul for $name {
+                type Output = $name;
+                #[inline(always)]
+                fn mul(self, o: $name) -> $name {
+                    // SAFETY: as for `add`.
+                    $name(unsafe { $mul(self.0, o.0) })
+                }
+            }
+            impl Div for $name {
+                type Output = $name;
+                #[inline(always)]
+                fn div(self, o: $name) -> $name {
+                    // SAFETY: as for `add`.
+                    $name(unsafe { $div(self.0, o.0) })
+                }
+            }
+            impl Neg for $name {
+                type Output = $name;
+                #[inline(always)]
+                fn neg(self) -> $name {
+                    // SAFETY: as for `add`. (−0) − x is −x exactly, zeros included.
+                    $name(unsafe { $sub($set1(-0.0), self.0) })
+                }
+            }
+            impl Real for $name {}
+            impl Lanes for $name {
                 const L: usize = $l;
                 #[inline(always)]
-                unsafe fn load(p: *const f64) -> $t {
-                    unsafe { $load(p) }
+                unsafe fn load(p: *const f64) -> $name {
+                    unsafe { $name($load(p)) }
                 }
                 #[inline(always)]
                 unsafe fn store(self, p: *mut f64) {
-                    unsafe { $store(p, self) }
+                    unsafe { $store(p, self.0) }
                 }
                 #[inline(always)]
-                unsafe fn splat(x: f64) -> $t {
-                    unsafe { $set1(x) }
-                }
-                #[inline(always)]
-                unsafe fn mul(self, o: $t) -> $t {
-                    unsafe { $mul(self, o) }
-                }
-                #[inline(always)]
-                unsafe fn add(self, o: $t) -> $t {
-                    unsafe { $add(self, o) }
-                }
-                #[inline(always)]
-                unsafe fn sub(self, o: $t) -> $t {
-                    unsafe { $sub(self, o) }
+                unsafe fn splat(x: f64) -> $name {
+                    unsafe { $name($set1(x)) }
                 }
             }
         };
     }
     lanes!(
+        F64x4,
         __m256d,
         4,
         _mm256_loadu_pd,
@@ -92,9 +122,11 @@ pub(super) mod x86 {
         _mm256_set1_pd,
         _mm256_mul_pd,
         _mm256_add_pd,
-        _mm256_sub_pd
+        _mm256_sub_pd,
+        _mm256_div_pd
     );
     lanes!(
+        F64x8,
         __m512d,
         8,
         _mm512_loadu_pd,
@@ -102,7 +134,8 @@ pub(super) mod x86 {
         _mm512_set1_pd,
         _mm512_mul_pd,
         _mm512_add_pd,
-        _mm512_sub_pd
+        _mm512_sub_pd,
+        _mm512_div_pd
     );
 
     #[target_feature(enable = "avx512f")]
@@ -113,7 +146,7 @@ pub(super) mod x86 {
         acc: &mut [f64],
         step_rows: &mut [f64],
     ) {
-        unsafe { super::run_lanes::<__m512d, 2, STEPS>(nsfd, a, st, acc, step_rows) }
+        unsafe { super::run_lanes::<F64x8, 2, STEPS>(nsfd, a, st, acc, step_rows) }
     }
 
     #[target_feature(enable = "avx2")]
@@ -124,7 +157,7 @@ pub(super) mod x86 {
         acc: &mut [f64],
         step_rows: &mut [f64],
     ) {
-        unsafe { super::run_lanes::<__m256d, 4, STEPS>(nsfd, a, st, acc, step_rows) }
+        unsafe { super::run_lanes::<F64x4, 4, STEPS>(nsfd, a, st, acc, step_rows) }
     }
 }
 
@@ -205,20 +238,37 @@ pub unsafe fn run_lanes<T: Lanes, const K: usize, const STEPS: bool>(
         // arithmetic on every instruction set.
         let step_row = |n: usize, w: &[T; K]| {
             for k in 0..K / 2 {
-                let x = weight(0, k)
-                    .mul(w[k])
-                    .add(weight(0, k + K / 2).mul(w[k + K / 2]));
+                let x = weight(0, k) * w[k] + weight(0, k + K / 2) * w[k + K / 2];
                 let ptr = rows.add(n * HALF_GROUP + k * T::L);
                 if a.first_group {
                     x.store(ptr);
                 } else {
-                    T::load(ptr).add(x).store(ptr);
+                    (T::load(ptr) + x).store(ptr);
                 }
             }
         };
         if nsfd {
-            let c: [[T; 9]; K] = std::array::from_fn(|k| std::array::from_fn(|r| at(a.coef, r, k)));
-            let mut s: [[T; 4]; K] = std::array::from_fn(|k| std::array::from_fn(|r| at(st, r, k)));
+            let c: [ModeCoefficients<T>; K] = std::array::from_fn(|k| {
+                let row = |r: usize| at(a.coef, r, k);
+                // The rows of `Nsfd::coefficient_rows`, in the order of the struct.
+                ModeCoefficients {
+                    cos: row(0),
+                    sin_over_omega: row(1),
+                    one_minus_cos_over_omega_sq: row(2),
+                    omega_sin: row(3),
+                    omega_sq: row(4),
+                    load_over_mass: row(5),
+                    decay: row(6),
+                    gain_impedance: row(7),
+                    gain_load: row(8),
+                }
+            });
+            let mut s: [ModeState<T>; K] = std::array::from_fn(|k| ModeState {
+                w: at(st, 0, k),
+                v: at(st, 1, k),
+                p: at(st, 2, k),
+                accel_lagged: at(st, 3, k),
+            });
             let (pressure, rate) = (&a.pressure_pa[..steps], &a.rate_pa_per_s[..steps]);
             for (o, (start, end)) in segments(steps, a.first_output, a.every).enumerate() {
                 for (j, (&pi, &dpi)) in pressure[start..end]
@@ -229,29 +279,21 @@ pub unsafe fn run_lanes<T: Lanes, const K: usize, const STEPS: bool>(
                     let pi = T::splat(pi);
                     let dpi = T::splat(dpi);
                     for k in 0..K {
-                        let [cos, so, omc, osin, w2, cm, e, grc, gc] = c[k];
-                        let [w0, v0, p0, lag] = s[k];
-                        // super::super::nsfd::update, lane-wise.
-                        let g = cm.mul(pi).add(p0.mul(inv));
-                        let w = w0.mul(cos).add(v0.mul(so)).add(g.mul(omc));
-                        let v = v0.mul(cos).sub(w0.mul(osin)).add(g.mul(so));
-                        let accel_next = g.sub(w2.mul(w0));
-                        let p = p0.mul(e).sub(grc.mul(lag)).add(gc.mul(dpi));
-                        s[k] = [w, v, p, accel_next];
+                        crate::schemes::nsfd::update(&c[k], &mut s[k], pi, dpi, inv);
                     }
                     if STEPS {
-                        step_row(start + j, &std::array::from_fn(|k| s[k][0]));
+                        step_row(start + j, &std::array::from_fn(|k| s[k].w));
                     }
                 }
                 // Each segment but possibly the last ends on an output step.
                 if end == a.first_output + o * a.every {
-                    for (k, &[w, v, p, _]) in s.iter().enumerate() {
-                        accumulate(acc, o, k, [w, v, p], a, &weight);
+                    for (k, sk) in s.iter().enumerate() {
+                        accumulate(acc, o, k, [sk.w, sk.v, sk.p], a, &weight);
                     }
                 }
             }
             for (k, sk) in s.iter().enumerate() {
-                for (r, x) in sk.iter().enumerate() {
+                for (r, x) in [sk.w, sk.v, sk.p, sk.accel_lagged].into_iter().enumerate() {
                     x.store(st.as_mut_ptr().add(r * GROUP + k * T::L));
                 }
             }
@@ -264,25 +306,7 @@ pub unsafe fn run_lanes<T: Lanes, const K: usize, const STEPS: bool>(
                 for (j, &q) in pressure[start..end].iter().enumerate() {
                     let q = T::splat(q);
                     for k in 0..K {
-                        let phi = &c[k];
-                        let [w0, v0, p0] = s[k];
-                        // super::super::exact::update, lane-wise.
-                        let w = phi[0]
-                            .mul(w0)
-                            .add(phi[1].mul(v0))
-                            .add(phi[2].mul(p0))
-                            .add(phi[3].mul(q));
-                        let v = phi[4]
-                            .mul(w0)
-                            .add(phi[5].mul(v0))
-                            .add(phi[6].mul(p0))
-                            .add(phi[7].mul(q));
-                        let p = phi[8]
-                            .mul(w0)
-                            .add(phi[9].mul(v0))
-                            .add(phi[10].mul(p0))
-                            .add(phi[11].mul(q));
-                        s[k] = [w, v, p];
+                        crate::schemes::exact::update(&c[k], &mut s[k], q);
                     }
                     if STEPS {
                         step_row(start + j, &std::array::from_fn(|k| s[k][0]));
@@ -346,27 +370,27 @@ unsafe fn accumulate<T: Lanes>(
         let row = o * OUTPUT_TERMS * GROUP;
         if args.deflection_only {
             let ptr = acc.as_mut_ptr().add(row + W * GROUP + k * T::L);
-            let x = phi.mul(w);
+            let x = phi * w;
             if first_group {
                 x.store(ptr);
             } else {
-                T::load(ptr).add(x).store(ptr);
+                (T::load(ptr) + x).store(ptr);
             }
             return;
         }
         let terms = [
-            (W, phi.mul(w)),
-            (V, phi.mul(v)),
-            (P, phi.mul(p)),
-            (A, phi_w2.mul(w)),
-            (ENERGY, e.mul(w).mul(w)),
+            (W, phi * w),
+            (V, phi * v),
+            (P, phi * p),
+            (A, phi_w2 * w),
+            (ENERGY, e * w * w),
         ];
         for (q, x) in terms {
             let ptr = acc.as_mut_ptr().add(row + q * GROUP + k * T::L);
             if first_group {
                 x.store(ptr);
             } else {
-                T::load(ptr).add(x).store(ptr);
+                (T::load(ptr) + x).store(ptr);
             }
         }
     }
