@@ -4,7 +4,7 @@
 use crate::bench::{BenchResults, RK4_UNSTABLE_STEPS, TimingRow};
 use crate::numfmt::sig;
 use crate::report::svg::{Panel, Series};
-use crate::schemes::Scheme;
+use crate::schemes::{Scheme, Stepper};
 
 pub const CSV_HEADER: &str = "workload,scheme,stepping,threads,time_step_s,steps,modes,wall_s,ns_per_mode_step,max_rel_err,wall_fastest_s,ns_per_mode_step_fastest";
 
@@ -101,7 +101,8 @@ fn kernel_summary(b: &BenchResults) -> String {
             r.workload == "thin_cfrp"
                 && r.threads == 1
                 && r.stepping == "every step"
-                && matches!(r.scheme, Scheme::Nsfd | Scheme::Exact)
+                // The closed-form kernels (NSFD, exact): no right-hand side to evaluate.
+                && Stepper::rhs_evaluations_per_mode_step(r.scheme) == 0
         })
         .map(|r| {
             let cycles = b.clock_hz.map_or(String::new(), |hz| {
@@ -156,7 +157,7 @@ pub fn timing_markdown(b: &BenchResults) -> String {
         if let Some(r) = b
             .table5
             .iter()
-            .find(|r| r.workload == w.name && r.scheme == Scheme::Nsfd)
+            .find(|r| r.workload == w.name && r.scheme == Scheme::PAPERS)
         {
             md.push_str(&format!(
                 "| {} | {} | {} | {} | {} |\n",
@@ -234,21 +235,17 @@ pub fn work_precision_svg(b: &BenchResults) -> String {
             title: "Work-precision: whole centre history".into(),
             x_label: "log10 wall time [ms]".into(),
             y_label: "log10 max rel. error [-]".into(),
-            series: vec![
-                series(Scheme::Nsfd, |r| r.max_rel_err),
-                series(Scheme::Exact, |r| r.max_rel_err),
-                series(Scheme::Rk4, |r| r.max_rel_err),
-            ],
+            series: Scheme::ALL
+                .map(|scheme| series(scheme, |r| r.max_rel_err))
+                .into(),
         },
         Panel {
             title: "Work-precision: peak deflection".into(),
             x_label: "log10 wall time [ms]".into(),
             y_label: "log10 peak rel. error [-]".into(),
-            series: vec![
-                series(Scheme::Nsfd, |r| r.peak_rel_err),
-                series(Scheme::Exact, |r| r.peak_rel_err),
-                series(Scheme::Rk4, |r| r.peak_rel_err),
-            ],
+            series: Scheme::ALL
+                .map(|scheme| series(scheme, |r| r.peak_rel_err))
+                .into(),
         },
     ];
     crate::report::svg::render_svg(&panels, 2)

@@ -30,6 +30,12 @@ pub enum Scheme {
 }
 
 impl Scheme {
+    /// Every scheme, in the order the report's figures list them.
+    pub const ALL: [Scheme; 3] = [Scheme::Nsfd, Scheme::Exact, Scheme::Rk4];
+
+    /// The paper's own scheme (its NSFD, Sec. 2.1), which its run times of Table 5 are for.
+    pub const PAPERS: Scheme = Scheme::Nsfd;
+
     /// The order p of the scheme's error in the peak, ε ∝ Δt^p: NSFD's lagged total pressure
     /// makes it first order (measured 0.99 over 1e-5 → 1e-6 s on the steel plate of
     /// [`crate::simulate::accuracy`], `tests/model/verification.rs`,
