@@ -21,6 +21,14 @@
 //!   freedom.
 
 mod aerospatiale;
+mod presentation;
+mod runs;
+
+use presentation::{
+    REPRODUCES, air_figure, air_reading, convergence_table, late_reading, numbers_table,
+    setting_text, untestable,
+};
+use runs::{air_checks, air_run, damped_run, static_check, symmetry_check, water_run};
 
 use crate::harness::HarnessError;
 use crate::harness::claims::Untestable;
@@ -37,7 +45,7 @@ use crate::model::stress::field::{StressField, StressPeaks, Verdict};
 use crate::model::stress::static_uniform_pressure_amplitudes_m;
 use crate::numfmt::{percent, sig};
 use crate::paper::Paper;
-use crate::reference::ReferenceStore;
+use crate::reference::{PrintedValue, ReferenceStore};
 use crate::schemes::Scheme;
 use crate::simulate::{RunControl, solver};
 
@@ -130,453 +138,133 @@ fn step_system(fluid: Fluid, plate: &Plate) -> ModalSystem {
     .baffled()
 }
 
+/// What every part of the case shares: the plate, its stress field, the static Navier solution
+/// under the blocked pressure of the baffled plate, and Timoshenko's coefficient via Roark.
+struct Setup {
+    plate: Plate,
+    field: StressField,
+    /// The step-load system of the baffled plate in air.
+    air: ModalSystem,
+    /// The blocked pressure 2·P0 \[Pa\].
+    q: f64,
+    /// q a²/h² \[Pa\]: the stress scale of Timoshenko's coefficients.
+    scale: f64,
+    w_static: Vec<f64>,
+    static_deflection: f64,
+    static_stress: [f64; 3],
+    /// Roark's β = 6·β_T of the square plate: its file, row (0-based) and printed value.
+    roark_file: &'static str,
+    roark_row: usize,
+    beta: PrintedValue,
+}
+
+impl Setup {
+    fn new(store: &ReferenceStore) -> Result<Setup, HarnessError> {
+        let paper = Paper::load(store)?;
+        let plate = plate(&paper);
+        let h = plate.thickness_m();
+        let verdict = Verdict::VonMises {
+            yield_stress_pa: Some(paper.steel.yield_strength_pa),
+        };
+        let field = StressField::new(&plate, MODES, verdict, None)
+            .expect("an isotropic plate without rotary inertia");
+        // The static Navier solution under the blocked pressure of the baffled plate.
+        let air = step_system(AIR, &plate);
+        let q = air.blocked_pressure_factor() * P0_PA;
+        let scale = q * SIDE_M * SIDE_M / (h * h);
+        let w_static = static_uniform_pressure_amplitudes_m(&plate, MODES, q);
+        let (static_deflection, static_stress) = centre(&field, &plate, &w_static);
+        let roark_file = "literature/roark_uniform_load_ss.csv";
+        let roark = store.table(roark_file)?;
+        let roark_row = roark.find("a_over_b", "1.0")?;
+        let beta = roark.printed(roark_row, "beta")?;
+        Ok(Setup {
+            plate,
+            field,
+            air,
+            q,
+            scale,
+            w_static,
+            static_deflection,
+            static_stress,
+            roark_file,
+            roark_row,
+            beta,
+        })
+    }
+}
+
+/// The late time of the water-damped run: how far its centre stress and mode (5, 5) still are
+/// from their static values.
+struct WaterLate {
+    stress_off: f64,
+    mode_55_off: f64,
+}
+
+/// The lightly damped run in air.
+struct AirRun {
+    history: Vec<Row>,
+    peaks: StressPeaks,
+    /// The sample of the deflection's first peak, and its time \[s\].
+    first_peak: usize,
+    t_first: f64,
+    /// The largest centre σx over the first cycle and over the run \[Pa\].
+    first_stress: f64,
+    overall_stress: f64,
+    /// The largest |σx − σy| at the centre over the run, relative to the peak σx.
+    asymmetry: f64,
+}
+
+/// The output control of the runs that keep only their states.
+const STATES: RunControl<'static> = RunControl {
+    progress: None,
+    threads: 0,
+    cancel: None,
+    states: true,
+};
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
-    let paper = Paper::load(store)?;
-    let plate = plate(&paper);
-    let h = plate.thickness_m();
-    let verdict = Verdict::VonMises {
-        yield_stress_pa: Some(paper.steel.yield_strength_pa),
-    };
-    let field = StressField::new(&plate, MODES, verdict, None)
-        .expect("an isotropic plate without rotary inertia");
+    let s = Setup::new(store)?;
     let mut checks = CheckList::new(NAME);
     let failure_example = aerospatiale::aerospatiale_c6(store, &mut checks)?;
-
-    // The static Navier solution under the blocked pressure of the baffled plate.
-    let air = step_system(AIR, &plate);
-    let q = air.blocked_pressure_factor() * P0_PA;
-    let scale = q * SIDE_M * SIDE_M / (h * h);
-    let w_static = static_uniform_pressure_amplitudes_m(&plate, MODES, q);
-    let (static_deflection, static_stress) = centre(&field, &plate, &w_static);
-
-    // 1. Timoshenko's coefficient (via Roark, a/b = 1).
-    let file = "literature/roark_uniform_load_ss.csv";
-    let roark = store.table(file)?;
-    let row = roark.find("a_over_b", "1.0")?;
-    let beta = roark.printed(row, "beta")?;
-    checks.add(
-        Kind::BeyondThePaper,
-        "static/centre_stress",
-        Check {
-            name: format!(
-                "static centre stress σx·h²/(q a²) of the square plate, Navier at M = {MODES}"
-            ),
-            source: format!(
-                "Timoshenko & Woinowsky-Krieger, Table 8 (Mx = 0.0479 q a², ν = 0.3) as 6·β_T in Roark's Table 11.4 case 1a, second-hand (reference/{file}, row {})",
-                row + 1
-            ),
-            computed: static_stress[0] / scale,
-            reference: beta.value,
-            unit: "1".into(),
-            tolerance: Tolerance::absolute(
-                6.0 * 5e-5 + 0.001 * beta.value,
-                "β = 6·β_T printed to 4 decimals (± 6 × 5e-5), plus the truncation at M = 6 (0.096 % below M = 60, the convergence table)",
-            ),
-            ..Check::default()
-        },
-    );
-
-    // 2. The late time of the water-damped run is the static solution.
-    let water = step_system(Fluid::SEA_WATER, &plate);
-    let steps = crate::simulate::step_count(TIME_STEP_S, WATER_DURATION_S);
-    let mut late = Vec::new();
-    let mut water_solver = solver(Scheme::Exact, TIME_STEP_S, WATER_DURATION_S);
-    water_solver.output_every = steps / WATER_OUTPUTS;
-    let states = RunControl {
-        states: true,
-        ..RunControl::default()
-    };
-    crate::simulate::run(&water, &water_solver, &[], states, |_, _, w| {
-        late = w.to_vec();
-        Ok(())
-    })?;
-    let (late_deflection, late_stress) = centre(&field, &plate, &late);
-    checks.add(
-        Kind::Verification,
-        "late_time/centre_deflection",
-        Check {
-            name: format!(
-                "centre deflection at t = {} s of the baffled plate in water under a step: the static limit",
-                sig(WATER_DURATION_S, 2)
-            ),
-            source: format!(
-                "exact solution: the static Navier solution of the same {} modes under the blocked pressure 2·P0 (Eqs. (23)–(24), (A1) without inertia)",
-                MODES * MODES
-            ),
-            computed: late_deflection,
-            reference: static_deflection,
-            unit: "m".into(),
-            tolerance: Tolerance::relative(
-                1e-4,
-                "the modes that carry the deflection are at rest well below this by 20 s (4e-5 left at 10 s, the (1, n) modes to 1e-13 at 20 s); the exact integrator's rounding is 1e-12",
-            ),
-            ..Check::default()
-        },
-    );
-    let late_stress_off = late_stress[0] / static_stress[0] - 1.0;
-    // How far mode (5, 5) still is from its static amplitude.
-    let mode_55 = water
-        .plate_modes
-        .iter()
-        .position(|m| (m.m, m.n) == (5, 5))
-        .expect("M = 6 holds mode (5, 5)");
-    let mode_55_off = late[mode_55] / w_static[mode_55] - 1.0;
-    // 3. The structurally damped run in air: its late time is the static solution, the stress
-    // included.
-    let damped_plate = plate.clone().with_structural_damping(DAMPING_RATIO);
-    let damped = step_system(AIR, &damped_plate);
-    let mut damped_solver = solver(Scheme::Exact, TIME_STEP_S, DAMPED_DURATION_S);
-    damped_solver.output_every =
-        crate::simulate::step_count(TIME_STEP_S, DAMPED_DURATION_S) / DAMPED_OUTPUTS;
-    let mut damped_late = Vec::new();
-    crate::simulate::run(&damped, &damped_solver, &[], states, |_, _, w| {
-        damped_late = w.to_vec();
-        Ok(())
-    })?;
-    let (_, damped_stress) = centre(&field, &plate, &damped_late);
-    let omega_11 = damped.fundamental_omega_rad_per_s();
-    let envelope = (-DAMPING_RATIO * omega_11 * DAMPED_DURATION_S).exp();
-    checks.add(
-        Kind::Verification,
-        "damped_late_time/centre_stress",
-        Check {
-            name: format!(
-                "centre stress σx at t = {} s of the baffled plate in air with ζ = {} % under a step: the static limit",
-                sig(DAMPED_DURATION_S, 2),
-                sig(DAMPING_RATIO * 100.0, 2)
-            ),
-            source: format!(
-                "exact solution: the static Navier stress of the same {} modes under the blocked pressure 2·P0",
-                MODES * MODES
-            ),
-            computed: damped_stress[0],
-            reference: static_stress[0],
-            unit: "Pa".into(),
-            tolerance: Tolerance::relative(
-                1e-6,
-                format!(
-                    "the fundamental's envelope e^(−ζ·ω11·t) is {} at {} s and every faster mode's is smaller; the exact integrator's rounding is 1e-12",
-                    sig(envelope, 2),
-                    sig(DAMPED_DURATION_S, 2)
-                ),
-            ),
-            ..Check::default()
-        },
-    );
-    // 4. The lightly damped run in air: the first peak is twice the static value.
-    let mut air_solver = solver(Scheme::Exact, TIME_STEP_S, AIR_DURATION_S);
-    air_solver.output_every = 1;
-    let mut history: Vec<Row> = Vec::new();
-    let mut peaks = StressPeaks::default();
-    crate::simulate::run(&air, &air_solver, &[], states, |sample, _, w| {
-        let (deflection, stress) = centre(&field, &plate, w);
-        peaks.observe(&field, sample.t_s, &field.stresses(w));
-        history.push((sample.t_s, deflection, stress));
-        Ok(())
-    })?;
-    // The first peak of the deflection: the first sample above both neighbours.
-    let first_peak = (1..history.len() - 1)
-        .find(|&k| history[k].1 > history[k - 1].1 && history[k].1 >= history[k + 1].1)
-        // No turn within the run: the last sample, which the check then judges.
-        .unwrap_or(history.len() - 1);
-    let t_first = history[first_peak].0;
-    // The stress's first peak: the largest σx before the deflection comes back (1.5 × the
-    // time of its first peak).
-    let first_stress = history
-        .iter()
-        .take_while(|(t, _, _)| *t <= 1.5 * t_first)
-        .map(|(_, _, s)| s[0])
-        .fold(f64::NEG_INFINITY, f64::max);
-    let overall_stress = history
-        .iter()
-        .map(|(_, _, s)| s[0])
-        .fold(f64::NEG_INFINITY, f64::max);
-    let asymmetry = history
-        .iter()
-        .map(|(_, _, s)| (s[0] - s[1]).abs())
-        .fold(0.0, f64::max)
-        / overall_stress;
-    let two_percent_reason = "every odd-odd mode's classical frequency ratio (m² + n²)/2 is an odd integer, so at π/ω11 every mode of the undamped classical plate peaks at once and the first peak is exactly twice the static value; FSDT's shear, the air's mode-dependent added mass (0.6 % of ms) and its radiation damping shift this by less than 1 %";
-    checks.add(
-        Kind::Verification,
-        "light_damping/first_peak_deflection",
-        Check {
-            name: "first peak of the centre deflection in air / twice the static deflection"
-                .into(),
-            source: format!(
-                "exact solution: twice the static Navier deflection of the same {} modes under 2·P0 (a step's dynamic factor)",
-                MODES * MODES
-            ),
-            computed: history[first_peak].1 / (2.0 * static_deflection),
-            reference: 1.0,
-            unit: "1".into(),
-            tolerance: Tolerance::relative(0.01, two_percent_reason),
-            ..Check::default()
-        },
-    );
-    let timoshenko = |what: &str| {
-        format!(
-            "Timoshenko & Woinowsky-Krieger, Table 8, via Roark's Table 11.4 (second-hand, reference/{file}, row {}), times the step's dynamic factor 2; {what}",
-            row + 1
-        )
-    };
-    // The modes' positive shares of the static centre stress σx, summed (the band of the first
-    // cycle's peak): each mode's dynamic stress under the step is s_k(1 − cos ω_k t), between 0
-    // and 2 s_k, so the sum never exceeds 2 Σ max(s_k, 0).
-    let positive_share = {
-        use crate::model::stress::field::{StressField, Verdict};
-        let field = StressField::new(
-            &plate,
-            MODES,
-            Verdict::VonMises {
-                yield_stress_pa: None,
-            },
-            None,
-        )
-        .expect("the static solution condenses the rotations");
-        let w = crate::model::stress::static_uniform_pressure_amplitudes_m(&plate, MODES, q);
-        let at = field.centre_point() * field.faces().len() + field.faces().len() - 1;
-        let shares: Vec<f64> = (0..w.len())
-            .map(|k| {
-                let mut alone = vec![0.0; w.len()];
-                alone[k] = w[k];
-                field.stresses(&alone).in_plane_pa[at][0]
-            })
-            .collect();
-        shares.iter().map(|s| s.max(0.0)).sum::<f64>() / shares.iter().sum::<f64>()
-    };
-    let stress_tolerance = || {
-        Tolerance::relative(
-            0.01 + 0.001 + 6.0 * 5e-5 / beta.value,
-            format!(
-                "{two_percent_reason}; the truncation at M = 6 (0.1 %) and β's printed digits (0.1 %)"
-            ),
-        )
-    };
-    checks.add(
-        Kind::BeyondThePaper,
-        "light_damping/centre_stress_at_first_deflection_peak",
-        Check {
-            name: "centre stress σx in air at the first peak of the deflection / twice Timoshenko's static centre stress 6 × 0.0479 q a²/h²".into(),
-            source: timoshenko("at the instant π/ω11 every mode peaks"),
-            computed: history[first_peak].2[0] / (2.0 * beta.value * scale),
-            reference: 1.0,
-            unit: "1".into(),
-            tolerance: stress_tolerance(),
-            ..Check::default()
-        },
-    );
-    checks.add(
-        Kind::BeyondThePaper,
-        "light_damping/first_cycle_peak_centre_stress",
-        Check {
-            name: "largest centre stress σx in air over the first cycle / twice Timoshenko's static centre stress".into(),
-            source: timoshenko("the issue's expectation for the peak"),
-            computed: first_stress / (2.0 * beta.value * scale),
-            reference: 1.0,
-            unit: "1".into(),
-            tolerance: stress_tolerance(),
-            expected: crate::harness::compare::Expected::KnownDiscrepancy {
-                cause: "the factor 2 of one degree of freedom holds at the instant π/ω11, not for the largest value of the cycle: the higher modes' share of the static centre stress is negative (one mode alone overshoots it by 11.5 %), and near the crest of (1,1) the faster modes swing through zero, so the sum passes twice the static stress by about 6 % (measured 1.064 at M = 6 and 1.065 at M = 12, over the first cycle)".into(),
-                // Between the instant π/ω11 (exactly twice the static stress) and (1,1) alone at
-                // its crest with the other modes' negative share at zero (twice its share).
-                band: crate::harness::compare::Band::absolute(
-                    0.0,
-                    positive_share - 1.0,
-                    format!(
-                        "each mode's stress under a step swings between 0 and twice its static share s_k, so the cycle's largest centre stress lies between twice the static one (every mode at its crest at π/ω11) and twice the sum of the positive shares ({} of the static stress, computed mode by mode from the static Navier solution at M = 6)",
-                        sig(positive_share, 4)
-                    ),
-                ),
-            },
-            ..Check::default()
-        },
-    );
-    checks.add(
-        Kind::BeyondThePaper,
-        "damped_late_time/centre_stress_against_timoshenko",
-        Check {
-            name: format!(
-                "centre stress σx at t = {} s of the structurally damped run in air (ζ = {} %) / Timoshenko's static centre stress 6 × 0.0479 q a²/h²",
-                sig(DAMPED_DURATION_S, 2),
-                sig(DAMPING_RATIO * 100.0, 2)
-            ),
-            source: format!(
-                "Timoshenko & Woinowsky-Krieger, Table 8, via Roark's Table 11.4 (second-hand, reference/{file}, row {}): the static moment, which a damped run's late time must reach",
-                row + 1
-            ),
-            computed: damped_stress[0] / (beta.value * scale),
-            reference: 1.0,
-            unit: "1".into(),
-            tolerance: Tolerance::relative(
-                0.001 + 6.0 * 5e-5 / beta.value + 1e-6,
-                "the truncation at M = 6 (0.096 % below M = 60, the convergence table), β's printed digits (± 6 × 5e-5) and the damped run's 1e-6 from its static limit (the check above)",
-            ),
-            ..Check::default()
-        },
-    );
-    checks.add(
-        Kind::Verification,
-        "centre/sigma_x_equals_sigma_y",
-        Check {
-            name: "largest |σx − σy| at the centre of the square plate over the air run, relative to the peak σx".into(),
-            source: "exact solution: symmetry of the square plate (σx = σy at the centre)".into(),
-            computed: asymmetry,
-            reference: 0.0,
-            unit: "1".into(),
-            tolerance: Tolerance::absolute(1e-9, "rounding of the modal sums (36 terms of 1e-3 relative size)"),
-            ..Check::default()
-        },
-    );
-
-    // The convergence table of the static solution.
-    let at = |m: u32| crate::model::stress::field::static_centre_and_corner(&plate, m, q);
-    let converged = at(CONVERGED_MODES);
-    let mut convergence = Table::new(&[
-        "M (modes per direction)",
-        "centre deflection",
-        "centre stress σx",
-        "corner twisting stress τxy",
-    ]);
-    for m in [1, 2, 3, 4, 6, 8, 12] {
-        let v = at(m);
-        convergence.row(vec![
-            m.to_string(),
-            percent(v[0] / converged[0] - 1.0),
-            percent(v[1] / converged[1] - 1.0),
-            percent(v[2] / converged[2] - 1.0),
-        ]);
-    }
-    let peak = peaks.judged.expect("the run has outputs");
-    let mut numbers = Table::new(&["quantity", "value"]);
-    for (what, value) in [
-        (
-            "static centre stress σx·h²/(q a²), Navier".to_string(),
-            sig(static_stress[0] / scale, 5),
-        ),
-        (
-            "Timoshenko's 6 × 0.0479 (Roark's β)".into(),
-            beta.as_printed(),
-        ),
-        ("first peak of w in air [ms]".into(), sig(t_first * 1e3, 4)),
-        (
-            "σx at the first peak of w / twice the static σx".into(),
-            sig(history[first_peak].2[0] / (2.0 * static_stress[0]), 5),
-        ),
-        (
-            "largest σx of the first cycle / twice the static σx".into(),
-            sig(first_stress / (2.0 * static_stress[0]), 5),
-        ),
-        (
-            format!(
-                "largest σx over the {} ms / twice the static σx",
-                sig(AIR_DURATION_S * 1e3, 2)
-            ),
-            sig(overall_stress / (2.0 * static_stress[0]), 4),
-        ),
-        (
-            "largest von Mises stress over the plate / twice the static centre von Mises".into(),
-            sig(peak.value / (2.0 * static_stress[0]), 4),
-        ),
-    ] {
-        numbers.row(vec![what, value]);
-    }
-    let late_reading = format!(
-        "In water the deflection reaches its static value (the check above), but the centre stress is still {} off it at {} s: the higher modes, which weigh more in the stress than in the deflection, radiate poorly below coincidence and ring for tens of seconds in DAA1 (mode (5, 5) is {} off its static amplitude at {} s), so the water's radiation damping alone does not make the late-time stress a static check at any practical duration. With a structural damping ratio of {} % (`structure.damping_ratio`, an assumed value) every mode settles in air: at {} s the centre stress is {} (relative) off the static Navier stress and {} off Timoshenko's 6 × 0.0479 q a²/h² (the two checks above).",
-        percent(late_stress_off),
-        sig(WATER_DURATION_S, 2),
-        percent(mode_55_off),
-        sig(WATER_DURATION_S, 2),
-        sig(DAMPING_RATIO * 100.0, 2),
-        sig(DAMPED_DURATION_S, 2),
-        sig(damped_stress[0] / static_stress[0] - 1.0, 2),
-        percent(damped_stress[0] / (beta.value * scale) - 1.0)
-    );
-    let reading = format!(
-        "At the first peak of the deflection the lightly damped run's centre stress is twice the static stress, as the odd-integer frequency ratios promise. The largest stress is not there: the higher modes' share of the static centre stress is negative, and as they swing through zero near the crest of the fundamental the centre stress passes twice the static value, over the first cycle and over the {} ms alike (largest: {} of twice the static value). So a design that takes twice the static stress as a step's dynamic peak is right for the first peak of a lightly damped panel, not for its whole response. Over the whole plate the largest von Mises stress ({} Pa at (x, y) = ({}, {}) m, t = {} s) is at a corner, where the twisting moment puts the faces in pure shear: on a held-down corner Timoshenko's corner force R = 2·Mxy = 0.065 q a² gives √3·6·Mxy/h² = 0.338 q a²/h², above the centre's 0.287.",
-        sig(AIR_DURATION_S * 1e3, 2),
-        sig(overall_stress / (2.0 * static_stress[0]), 4),
-        sig(peak.value, 4),
-        sig(peak.x_m, 3),
-        sig(peak.y_m, 3),
-        sig(peak.t_s, 4)
-    );
-    let step = |f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> {
-        history.iter().map(|s| (s.0 * 1e3, f(s))).collect()
-    };
-    let figure = Figure::new(
-        "stresses_thin_steel_step_in_air.svg",
-        "The thin steel plate (a/h = 100) in air under a step, baffled: centre deflection and centre stress over their static values",
-        vec![Panel {
-            title: format!("{MODES} × {MODES} modes, exact scheme at Δt = 20 µs"),
-            x_label: "t [ms]".into(),
-            y_label: "value / static value [-]".into(),
-            series: vec![
-                Series {
-                    label: "centre deflection".into(),
-                    points: step(&|s| s.1 / static_deflection),
-                    markers: false,
-                    point_labels: Vec::new(),
-                },
-                Series {
-                    label: "centre stress σx (air-backed face)".into(),
-                    points: step(&|s| s.2[0] / static_stress[0]),
-                    markers: false,
-                    point_labels: Vec::new(),
-                },
+    static_check(&s, &mut checks);
+    let water = water_run(&s, &mut checks)?;
+    let damped_stress = damped_run(&s, &mut checks)?;
+    let air = air_run(&s)?;
+    air_checks(&s, &air, damped_stress, &mut checks);
+    symmetry_check(&air, &mut checks);
+    let sections = vec![
+        Section::new(
+            "Static, damped and lightly damped",
+            vec![
+                Block::Text(setting_text(&s)),
+                Block::Table(numbers_table(&s, &air)),
+                Block::Text(format!(
+                    "\n{}\n\n{}\n",
+                    late_reading(&s, &water, damped_stress),
+                    air_reading(&s, &air)
+                )),
             ],
-        }],
-        1,
-    );
+        ),
+        Section::new(
+            "Convergence in the number of modes",
+            vec![
+                Block::Text(format!(
+                    "The static solution at M × M odd modes against M = {CONVERGED_MODES}: the stresses converge more slowly than the deflection, the corner's twisting stress slowest.\n\n"
+                )),
+                Block::Table(convergence_table(&s)),
+            ],
+        ),
+        failure_example,
+    ];
     Ok(CaseOutput {
         name: NAME.into(),
         title: TITLE.into(),
-        reproduces: "Beyond the paper (Sec. 6 names stresses as the next step): the whole-plate stresses of a thin steel plate against Timoshenko's static centre stress, the static limit of damped runs (the water's radiation, and a structural damping ratio in air) and the step's dynamic factor 2.".into(),
+        reproduces: REPRODUCES.into(),
         checks: checks.records,
-        sections: vec![
-            Section::new(
-                "Static, damped and lightly damped",
-                vec![
-                    Block::Text(format!(
-                        "Square steel plate (Table 1's steel), a = {} m, h = {} mm (a/h = {}), {MODES} × {MODES} modes, in an infinite rigid baffle under a step of P0 = {} kPa (blocked pressure 2·P0), the exact scheme at Δt = {} µs: in water for {} s (damped), in air with a structural damping ratio ζ = {} % for {} s, and in air (ρ = {} kg/m³, c = {} m/s, lightly damped) for {} ms.\n\n",
-                        sig(SIDE_M, 3),
-                        sig(h * 1e3, 3),
-                        sig(SIDE_M / h, 3),
-                        sig(P0_PA / 1e3, 3),
-                        sig(TIME_STEP_S * 1e6, 3),
-                        sig(WATER_DURATION_S, 2),
-                        sig(DAMPING_RATIO * 100.0, 2),
-                        sig(DAMPED_DURATION_S, 2),
-                        AIR.density_kg_per_m3,
-                        AIR.sound_speed_m_per_s,
-                        sig(AIR_DURATION_S * 1e3, 2)
-                    )),
-                    Block::Table(numbers),
-                    Block::Text(format!("\n{late_reading}\n\n{reading}\n")),
-                ],
-            ),
-            Section::new(
-                "Convergence in the number of modes",
-                vec![
-                    Block::Text(format!("The static solution at M × M odd modes against M = {CONVERGED_MODES}: the stresses converge more slowly than the deflection, the corner's twisting stress slowest.\n\n")),
-                    Block::Table(convergence),
-                ],
-            ),
-            failure_example,
-        ],
-        figures: vec![figure],
-        untestable: vec![
-            Untestable::new(
-                "Soden, Hinton & Kaddour 1998 and 2002 (the World-Wide Failure Exercise)",
-                "the measured biaxial failure envelopes of unidirectional laminae (σ2–τ12, σ1–τ12, σ1–σ2) with their lamina data, against the criteria of `simulate --stresses` and `sweep`",
-                "neither paper, nor a transcription of their envelope points, was reachable here; the criteria are checked by hand calculations (src/model/stress/failure.rs) and Tsai–Hill against Aérospatiale's worked example (the section below)",
-            ),
-            Untestable::new(
-                "a published worked example for maximum stress, Tsai–Wu, Hashin or the delamination index",
-                "the strength ratio printed for a stated lamina, stress state and criterion",
-                "the one printed worked example found (Aérospatiale's C6, checked here) uses Tsai–Hill; those found for the others were homework questions with approximate answers, none a printed value with its source",
-            ),
-        ],
+        sections,
+        figures: vec![air_figure(&s, &air)],
+        untestable: untestable(),
         ..CaseOutput::default()
     })
 }
