@@ -25,6 +25,12 @@ use crate::reference::ReferenceStore;
 use crate::schemes::Scheme;
 use crate::simulate::{History, simulate, solver};
 
+mod figures;
+mod presentation;
+
+use figures::figures;
+use presentation::output;
+
 pub const NAME: &str = "cfrp_exponential";
 pub const TITLE: &str =
     "Secs. 3.3, 4.1 and 6, Figs. 5, 6 and 11: CFRP plate under an exponential wave";
@@ -129,145 +135,98 @@ fn runs(paper: &Paper) -> Result<Runs, HarnessError> {
     })
 }
 
-/// Figs. 5, 6 and 11, and the LS-DYNA/USA slots of their curves.
-fn figures(r: &Runs, p0: f64) -> (Vec<Figure>, Vec<(FigureSlot, Curve)>) {
-    let (original, improved, taylor1d, taylor2d) =
-        (&r.original, &r.improved, &r.taylor1d, &r.taylor2d);
-    let fig5 = vec![
-        Panel {
-            title: "Fig. 5(a) central deflection".into(),
-            x_label: "t [ms]".into(),
-            y_label: "w [mm]".into(),
-            series: vec![
-                history_series("DAA1 (NSFD), Greenspon, 144 modes", original, |s| {
-                    s.w_m * 1e3
-                }),
-                history_series("Taylor 1D rigid", taylor1d, |s| s.w_m * 1e3),
-                history_series("Taylor 2D", taylor2d, |s| s.w_m * 1e3),
-            ],
-        },
-        Panel {
-            title: "Fig. 5(b) normalized total pressure".into(),
-            x_label: "t [ms]".into(),
-            y_label: "P_tot/P0 [-]".into(),
-            series: vec![
-                history_series("DAA1 (NSFD), Greenspon, 144 modes", original, |s| {
-                    s.p_total_pa / p0
-                }),
-                history_series("Taylor 1D rigid", taylor1d, |s| s.p_total_pa / p0),
-                history_series("Taylor 2D", taylor2d, |s| s.p_total_pa / p0),
-            ],
-        },
-    ];
-    let fig6 = vec![
-        Panel {
-            title: "Fig. 6(a) central deflection".into(),
-            x_label: "t [ms]".into(),
-            y_label: "w [mm]".into(),
-            series: vec![
-                history_series("original added mass, Eq. (26)", original, |s| s.w_m * 1e3),
-                history_series("improved added mass, Eq. (28)", improved, |s| s.w_m * 1e3),
-            ],
-        },
-        Panel {
-            title: "Fig. 6(b) normalized total pressure".into(),
-            x_label: "t [ms]".into(),
-            y_label: "P_tot/P0 [-]".into(),
-            series: vec![
-                history_series("original added mass, Eq. (26)", original, |s| {
-                    s.p_total_pa / p0
-                }),
-                history_series("improved added mass, Eq. (28)", improved, |s| {
-                    s.p_total_pa / p0
-                }),
-            ],
-        },
-    ];
-    let stress_series = |k: usize, label: &str| Series {
-        label: label.into(),
-        points: original
-            .samples
-            .iter()
-            .zip(&original.extra[k])
-            .map(|(s, v)| (s.t_s * 1e3, v / 1e6))
-            .collect(),
-        markers: false,
-        point_labels: Vec::new(),
-    };
-    let fig11 = vec![
-        Panel {
-            title: "Fig. 11(b) fibre-direction stress, centre, wet face ply".into(),
-            x_label: "t [ms]".into(),
-            y_label: "σ11 [MPa]".into(),
-            series: vec![stress_series(0, "DAA1 (NSFD), Greenspon, 144 modes")],
-        },
-        Panel {
-            title: "Fig. 11(c) transverse stress, centre, wet face ply".into(),
-            x_label: "t [ms]".into(),
-            y_label: "σ22 [MPa]".into(),
-            series: vec![stress_series(1, "DAA1 (NSFD), Greenspon, 144 modes")],
-        },
-    ];
-    let times = || original.samples.iter().map(|s| s.t_s).collect::<Vec<_>>();
-    let slots = paired(
-        &SLOTS,
-        vec![
-            history_curve(original, |s| s.w_m),
-            history_curve(original, |s| s.w_m),
-            history_curve(original, |s| s.p_total_pa / p0),
-            history_curve(improved, |s| s.w_m),
-            history_curve(improved, |s| s.p_total_pa / p0),
-            Curve::new(times(), original.extra[0].clone()),
-            Curve::new(times(), original.extra[1].clone()),
-        ],
-    );
-    (
-        vec![
-            Figure::new(
-                "fig5_cfrp.svg",
-                "Fig. 5 — CFRP plate, P0 = 1.5 MPa, τ = 1.3 ms: DAA1 (Greenspon) and Taylor 1D / 2D",
-                fig5,
-                2,
-            ),
-            Figure::new(
-                "fig6_added_mass.svg",
-                "Fig. 6 — original (Eq. 26) and improved (Eq. 28) added mass",
-                fig6,
-                2,
-            ),
-            Figure::new(
-                "fig11_ply_stresses.svg",
-                "Fig. 11 — ply stresses at the plate centre, wet-face ply (z = −h/2, 45°); the paper's evaluation points are in its Fig. 11(a), not available",
-                fig11,
-                2,
-            ),
-        ],
-        slots,
-    )
-}
-
 /// The digitized curves (see [`crate::harness::Case::inputs`]).
 pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
     read_digitized_first(store, &SLOTS)
 }
 
+/// The numbers the case's checks, summary and notes share.
+struct Measures {
+    p0: f64,
+    tau: f64,
+    f0: f64,
+    t0: f64,
+    /// Peak central deflection \[m\] and its time \[s\]: Greenspon, improved; (6, 6) modes.
+    w_orig: f64,
+    t_orig: f64,
+    w_impr: f64,
+    t_impr: f64,
+    w_coarse: f64,
+    /// The minimum total pressure at the centre \[Pa\].
+    min_p: f64,
+    /// The high-frequency RMS of P_tot/P0, Greenspon and improved.
+    hf_orig: f64,
+    hf_impr: f64,
+    /// When the centre pressure parts from Taylor 2D, at each threshold of
+    /// [`crate::harness::parting::PARTING_FRACTIONS`] of 2P0.
+    pressure_parting: Vec<Option<f64>>,
+    /// `simulate`'s warning of the negative total pressure.
+    suction: Option<String>,
+}
+
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;
-    let peak_time = prose.get("cfrp_peak_deflection_time")?;
-    let taylor_time = prose.get("cfrp_taylor_agreement_time")?;
-    let t0_stated = prose.get("cfrp_t0")?;
-    let ratio_stated = prose.get("cfrp_tau_over_t0")?;
     let paper = Paper::load(store)?;
     let plate = paper.cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
     let wave = paper::cfrp_exponential_wave();
-    let (p0, tau) = (wave.peak_pressure_pa(), wave.decay_time_s());
     let mut checks = CheckList::new(NAME);
     let r = runs(&paper)?;
-    let (original, improved) = (&r.original, &r.improved);
+    let (w_orig, t_orig) = r.original.peak_deflection();
+    let (w_impr, t_impr) = r.improved.peak_deflection();
+    let mut m = Measures {
+        p0: wave.peak_pressure_pa(),
+        tau: wave.decay_time_s(),
+        f0: plate.frequency_in_air_hz(Mode { m: 1, n: 1 }),
+        t0: plate.reference_period_t0_s(),
+        w_orig,
+        t_orig,
+        w_impr,
+        t_impr,
+        w_coarse: r.coarse.peak_deflection().0,
+        min_p: 0.0,
+        hf_orig: 0.0,
+        hf_impr: 0.0,
+        pressure_parting: Vec::new(),
+        suction: None,
+    };
+    prose_checks(&prose, &m, &mut checks)?;
+    m.pressure_parting = taylor_parting(&prose, &r, m.p0, &mut checks)?;
+    claim_checks(&r, &mut m, &mut checks);
+    // Beyond the paper: the four added-mass models in the time domain.
+    let added_mass = added_mass_study(
+        Fluid::SEA_WATER,
+        wave,
+        &plate,
+        paper::CFRP_MODES_PER_DIRECTION,
+        DURATION_S,
+    )?;
+    added_mass.checks(&mut checks, NAME);
+    let (mut figures, slots) = figures(&r, m.p0);
+    figures.push(Figure::new(
+        "exact_added_mass_cfrp.svg",
+        "CFRP plate, exponential wave, 144 modes: the four added-mass models (exact integrator, Δt = 1 µs)",
+        added_mass.panels("CFRP", m.p0),
+        2,
+    ));
+    let slot_table = figure_slot_checks(store, &slots, &mut checks)?;
+    Ok(output(
+        &plate,
+        &r,
+        &m,
+        &added_mass,
+        checks,
+        figures,
+        slot_table,
+    ))
+}
 
-    let f0 = plate.frequency_in_air_hz(Mode { m: 1, n: 1 });
-    let t0 = plate.reference_period_t0_s();
+/// The stated T0, τ/T0 and the time of the peak deflection.
+fn prose_checks(prose: &Prose, m: &Measures, checks: &mut CheckList) -> Result<(), HarnessError> {
+    let peak_time = prose.get("cfrp_peak_deflection_time")?;
+    let t0_stated = prose.get("cfrp_t0")?;
+    let ratio_stated = prose.get("cfrp_tau_over_t0")?;
+    let (t0, tau, t_orig) = (m.t0, m.tau, m.t_orig);
     checks.add(
         Kind::Reproduction,
         "prose/cfrp_t0",
@@ -294,8 +253,6 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ..Check::default()
         },
     );
-    let (w_orig, t_orig) = original.peak_deflection();
-    let (w_impr, t_impr) = improved.peak_deflection();
     checks.add(Kind::Reproduction, "prose/cfrp_peak_deflection_time", Check {
         name: "time of peak central deflection (Greenspon)".into(),
         source: peak_time.source(),
@@ -322,7 +279,19 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         )),
         ..Check::default()
     });
-    let p_orig = history_curve(original, |s| s.p_total_pa / p0);
+    Ok(())
+}
+
+/// When Taylor 2D parts from DAA1 (the deflection, gated; the pressure's parting times are
+/// returned for the notes).
+fn taylor_parting(
+    prose: &Prose,
+    r: &Runs,
+    p0: f64,
+    checks: &mut CheckList,
+) -> Result<Vec<Option<f64>>, HarnessError> {
+    let taylor_time = prose.get("cfrp_taylor_agreement_time")?;
+    let p_orig = history_curve(&r.original, |s| s.p_total_pa / p0);
     // The total pressure at the centre parts from Taylor 2D at once: the high modes' scattered
     // pressure decays at Df ~ 1e10 1/s in DAA1 but not in Taylor, so the pressure's parting time
     // is set by the threshold alone. The deflection, which Fig. 5(a) shows, is gated instead.
@@ -333,10 +302,10 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     );
     let show = |t: &Option<f64>| t.map_or("never".into(), |t| format!("{} µs", sig(t * 1e6, 3)));
     parting_check(
-        &mut checks,
+        checks,
         "prose/taylor2d_parting",
         "Taylor 2D deflection parts from DAA1",
-        &history_curve(original, |s| s.w_m),
+        &history_curve(&r.original, |s| s.w_m),
         &history_curve(&r.taylor2d, |s| s.w_m),
         &taylor_time,
         1e-6,
@@ -359,6 +328,15 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             "Taylor's solution is only accurate up to 15 μs as can be seen in Fig. 5(b)",
         )),
     );
+    Ok(pressure_parting)
+}
+
+/// The paper's claims on the same runs: negative pressure, the improved added mass's
+/// oscillations and peak, 12 against 6 modes, Taylor below DAA1.
+fn claim_checks(r: &Runs, m: &mut Measures, checks: &mut CheckList) {
+    let p0 = m.p0;
+    let (original, improved) = (&r.original, &r.improved);
+    let (w_orig, w_impr) = (m.w_orig, m.w_impr);
     let min_p = original
         .samples
         .iter()
@@ -369,7 +347,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     for s in &original.samples {
         pressure.observe(s.t_s, s.p_total_pa);
     }
-    let suction = pressure.negative_warning(
+    m.suction = pressure.negative_warning(
         p0,
         "at the plate centre",
         &format!("the {} output samples", pressure.samples),
@@ -397,7 +375,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         },
     );
     let hf_orig = high_frequency_rms(
-        &p_orig.window(OSCILLATION_START_S, DURATION_S),
+        &history_curve(original, |s| s.p_total_pa / p0).window(OSCILLATION_START_S, DURATION_S),
         SMOOTHING_WINDOW_S,
     );
     let hf_impr = high_frequency_rms(
@@ -444,7 +422,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ..Check::default()
         },
     );
-    let (w_coarse, _) = r.coarse.peak_deflection();
+    let w_coarse = m.w_coarse;
     let same = Claim::new(
         "Sec. 3.3",
         "The results are more or less the same as those that use (M, N) = (6, 6)",
@@ -487,112 +465,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ..Check::default()
         },
     );
-
-    // Beyond the paper: the four added-mass models in the time domain.
-    let added_mass = added_mass_study(
-        Fluid::SEA_WATER,
-        wave,
-        &plate,
-        paper::CFRP_MODES_PER_DIRECTION,
-        DURATION_S,
-    )?;
-    added_mass.checks(&mut checks, NAME);
-    let fundamental = Mode { m: 1, n: 1 };
-    let greenspon_11 =
-        plate.added_mass_kg_per_m2(&Fluid::SEA_WATER, fundamental, AddedMassModel::Greenspon);
-    let exact_11 =
-        plate.added_mass_kg_per_m2(&Fluid::SEA_WATER, fundamental, AddedMassModel::Rayleigh);
-
-    let (mut figures, slots) = figures(&r, p0);
-    figures.push(Figure::new(
-        "exact_added_mass_cfrp.svg",
-        "CFRP plate, exponential wave, 144 modes: the four added-mass models (exact integrator, Δt = 1 µs)",
-        added_mass.panels("CFRP", p0),
-        2,
-    ));
-    let slot_table = figure_slot_checks(store, &slots, &mut checks)?;
-    let m = metrics(
-        &history_curve(original, |s| s.w_m),
-        &history_curve(improved, |s| s.w_m),
-    );
-    let summary = format!(
-        "Peak central deflection: Greenspon {} mm at {} ms, improved {} mm at {} ms ({} change; Sprague–Geers M = {}, P = {}, C = {} between the two histories). \
-         (M, N) = (6, 6): {} mm. Minimum P_tot/P0 = {} (no cavitation). High-frequency RMS of P_tot/P0: Greenspon {}, improved {}. \
-         f0 = {} Hz, T0 = 1/(4 f0) = {} µs, τ/T0 = {}; the paper's step rule π/(200 ω11) = {} µs.\n",
-        sig(w_orig * 1e3, 5),
-        sig(t_orig * 1e3, 4),
-        sig(w_impr * 1e3, 5),
-        sig(t_impr * 1e3, 4),
-        percent((w_impr - w_orig) / w_orig),
-        sig(m.sg_magnitude, 3),
-        sig(m.sg_phase, 3),
-        sig(m.sg_comprehensive, 3),
-        sig(w_coarse * 1e3, 5),
-        sig(min_p / p0, 3),
-        sig(hf_orig, 3),
-        sig(hf_impr, 3),
-        sig(f0, 5),
-        sig(t0 * 1e6, 4),
-        sig(tau / t0, 4),
-        sig(r.original_sys.paper_step_rule_s() * 1e6, 3)
-    );
-    Ok(CaseOutput {
-        name: NAME.into(),
-        title: TITLE.into(),
-        reproduces: "Figs. 5 and 6: DAA1 (144 modes, Δt = 0.1 µs) with the original and improved added mass, Taylor 1D and 2D, for the CFRP plate \
-                     under P0 = 1.5 MPa, τ = 1.3 ms; the stated times and the claims about pressure oscillations; Fig. 11: ply stresses from the same modal solution."
-            .into(),
-        checks: checks.records,
-        sections: vec![
-            Section::new("Results", vec![Block::Text(summary)]),
-            Section::new(
-                "Exact added mass in the time domain (beyond the paper)",
-                vec![
-                    Block::Text(format!(
-                        "{}\nSec. 3.3 finds the period of its DAA1 result (Greenspon) \"slightly shorter\" than LS-DYNA/USA's; with the exact coupled added mass standing in for LS-DYNA/USA's (its f_water/f_air meets LS-DYNA/USA's for every CFRP mode of Table 3 within the 1.5 % declared there), \"slightly\" is {}: Greenspon's Eq. (26) gives the fundamental {} less added mass than the exact value ({} against {} kg/m²).\n",
-                        added_mass.summary(),
-                        added_mass.greenspon_period_shortfall().map_or("not measurable".into(), percent),
-                        percent(1.0 - greenspon_11 / exact_11),
-                        sig(greenspon_11, 4),
-                        sig(exact_11, 4)
-                    )),
-                    Block::Table(added_mass.table()),
-                    Block::Text(TABLE_NOTE.into()),
-                ],
-            ),
-            Section::new("LS-DYNA/USA curves (validation)", vec![Block::Table(slot_table)]),
-        ],
-        figures,
-        notes: [
-            "Fig. 11(a) (the stress evaluation points) is not available; stresses are shown at the centre of the wet-face ply, in its own axes.".into(),
-            format!(
-                "The 15 µs claim refers to Fig. 5(b) (pressure), but the centre pressure parts from Taylor 2D at {} for 2 %, 5 %, 10 % of 2P0: the high modes' scattered pressure decays at Df up to {} 1/s in DAA1 only, so the pressure's parting time is set by the threshold. The gated check uses the central deflection.",
-                pressure_parting.iter().map(show).collect::<Vec<_>>().join(", "),
-                sig(r.original_sys.modes.iter().map(|m| m.decay_rate_per_s).fold(0.0, f64::max), 2)
-            ),
-        ]
-        .into_iter()
-        .chain(suction.map(|w| {
-            format!("Fig. 5(b)'s negative pressure, as `simulate` of this scenario warns of it: {w}.")
-        }))
-        .collect(),
-        untestable: vec![
-            Untestable::new(
-                "Sec. 3.3",
-                "the effect of cavitation is not significant in this case study since the two numerical results with/without cavitation are nearly identical",
-                "needs the LS-DYNA/USA curves of Fig. 5 (awaiting digitization)",
-            ),
-            Untestable::new(
-                "Sec. 3.3",
-                "the period is slightly shorter for the analytical (DAA1) result than that of LS-DYNA/USA (DAA1)",
-                "needs the LS-DYNA/USA curve of Fig. 5(a); with the exact coupled added mass standing in for LS-DYNA/USA's, see the check \"period of w(t): Greenspon shorter than exact coupled added mass\"",
-            ),
-            Untestable::new(
-                "Sec. 4.1",
-                "the period of oscillation becomes more comparable to LS-DYNA/USA (DAA1)",
-                "needs the LS-DYNA/USA curve of Fig. 6(a); with the exact coupled added mass standing in for LS-DYNA/USA's, see the check \"period of w(t): improved closer to exact coupled than Greenspon\"",
-            ),
-        ],
-        ..CaseOutput::default()
-    })
+    m.min_p = min_p;
+    m.hf_orig = hf_orig;
+    m.hf_impr = hf_impr;
 }
