@@ -99,11 +99,63 @@ fn peak_over_h(
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let paper = Paper::load(store)?;
     let plate = paper.steel_plate(paper::THIN_SIDE_M);
-    let h = plate.thickness_m();
     let mut checks = CheckList::new(NAME);
-    let edges_both = [InplaneEdges::Immovable, InplaneEdges::Movable];
+    let static_table = static_one_mode(&paper, &plate, &mut checks)?;
+    let sweep = Sweep::run(&plate)?;
+    let sweep_table = stiffening_checks(&sweep, &mut checks);
+    small_load_checks(&plate, &sweep, &mut checks)?;
+    let reading = limit_check(store, &plate, &sweep, &mut checks)?;
+    let figure = figure(store, &sweep)?;
+    let levy_tables = levy::levy_tables(store, &mut checks)?;
+    let levy = levy::levy_points(store, &mut checks)?;
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Beyond the paper: the von Kármán membrane against the exact solution of its one-mode equations and its own small-load limit, Levy's (1942) static tables of the square plate (second-hand), and the paper's Sec. 5.1 statements about large deflection re-examined on Fig. 8(a)'s thin steel plate.".into(),
+        checks: checks.records,
+        sections: vec![
+            Section::new(
+                "Static one-mode response against its closed form",
+                vec![
+                    Block::Text("The square plate's one-mode membrane force is κ·W³ with κ by hand (movable κ = Eh·α⁴/8; immovable edges add Eh·α⁴/(4(1 − ν))); the static Newton solve of `src/model/membrane/mod.rs` against the real root of K·W + κ·W³ = c·q.\n\n".into()),
+                    Block::Table(static_table),
+                ],
+            ),
+            levy_tables,
+            levy,
+            Section::new(
+                "Fig. 8(a) with the membrane",
+                vec![
+                    Block::Text(format!("Step pressures on the thin plate, {MODES} × {MODES} modes, improved added mass, the exact scheme with the membrane's kicks at Δt = {} µs over {} ms.\n\n", sig(TIME_STEP_S * 1e6, 2), sig(DURATION_S * 1e3, 2))),
+                    Block::Table(sweep_table),
+                    Block::Text(format!("\n{reading}\n")),
+                ],
+            ),
+        ],
+        figures: vec![figure],
+        untestable: vec![
+            Untestable::new(
+                "Levy 1942 (NACA Report 737), first-hand, and its stress columns",
+                "the membrane and extreme-fibre bending stresses of the simply-supported square plate under uniform pressure, against the load",
+                "the report itself was not reachable here; the transcription this case checks (Tables 6, 9 and 10) carries only the centre deflection and the average edge tension",
+            ),
+            Untestable::new(
+                "Wang 1948 (NACA TN 1462)",
+                "centre deflection, membrane and extreme-fibre bending stresses of plates with a/b = 1.5 and 2 against the pressure",
+                "the report was not reachable here, and no transcription of its tables was found",
+            ),
+        ],
+        ..CaseOutput::default()
+    })
+}
 
-    // 1. The static one-mode response against the closed form of its cubic.
+/// Part 1: the static one-mode response against the closed form of its cubic.
+fn static_one_mode(
+    paper: &Paper,
+    plate: &Plate,
+    checks: &mut CheckList,
+) -> Result<Table, HarnessError> {
+    let h = plate.thickness_m();
     let basis = plate.basis();
     let one = [Mode { m: 1, n: 1 }];
     let steel = &paper.steel;
@@ -118,7 +170,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "W11/h, closed-form cubic",
         "W11/h, linear",
     ]);
-    for edges in edges_both {
+    for edges in EDGES_BOTH {
         let vk = VonKarman::new(&basis, &plate.laminate.membrane_stiffness(), &one, edges)
             .map_err(crate::simulate::SimulationError::from)?;
         // Square plate, one mode: g = κ·W³ with κ = Eh·α⁴/8 (movable), plus
@@ -168,34 +220,63 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             );
         }
     }
+    Ok(static_table)
+}
 
-    // 2. Fig. 8(a)'s thin plate with and without the membrane. The linear model is linear in P0
-    // (`step_sweep` checks it to 1e-9), so its peak is run once, at the highest pressure, and
-    // scaled.
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let top_pa = PRESSURES_PA[PRESSURES_PA.len() - 1];
-    // The checked pressures first, then the figure's curves.
-    let jobs: Vec<(f64, Option<InplaneEdges>)> = std::iter::once((top_pa, None))
-        .chain(
-            PRESSURES_PA
-                .iter()
-                .chain(&CURVE_PRESSURES_PA)
-                .flat_map(|&p| [(p, Some(edges_both[0])), (p, Some(edges_both[1]))]),
-        )
-        .collect();
-    let runs = crate::parallel::map(jobs.len(), threads, &|k| {
-        peak_over_h(&plate, jobs[k].0, jobs[k].1)
-    })
-    .into_iter()
-    .collect::<Result<Vec<f64>, HarnessError>>()?;
-    // w_max/h per pascal of the linear model.
-    let unit = runs[0] / top_pa;
-    // (linear, immovable, movable) per pressure, flat.
-    let peaks: Vec<f64> = PRESSURES_PA
-        .iter()
-        .enumerate()
-        .flat_map(|(i, &p)| [unit * p, runs[1 + 2 * i], runs[2 + 2 * i]])
-        .collect();
+/// The in-plane edge conditions, immovable first.
+const EDGES_BOTH: [InplaneEdges; 2] = [InplaneEdges::Immovable, InplaneEdges::Movable];
+
+/// Part 2: Fig. 8(a)'s thin plate with and without the membrane, at the checked pressures
+/// and the figure's.
+struct Sweep {
+    /// The runs' w_max/h: the linear one at the top pressure, then (immovable, movable) at
+    /// each checked pressure, then at each of the figure's.
+    runs: Vec<f64>,
+    /// w_max/h per pascal of the linear model.
+    unit: f64,
+    /// (linear, immovable, movable) per checked pressure, flat.
+    peaks: Vec<f64>,
+}
+
+impl Sweep {
+    fn run(plate: &Plate) -> Result<Sweep, HarnessError> {
+        // The linear model is linear in P0 (`step_sweep` checks it to 1e-9), so its peak is run
+        // once, at the highest pressure, and scaled.
+        let top_pa = PRESSURES_PA[PRESSURES_PA.len() - 1];
+        // The checked pressures first, then the figure's curves.
+        let jobs: Vec<(f64, Option<InplaneEdges>)> = std::iter::once((top_pa, None))
+            .chain(
+                PRESSURES_PA
+                    .iter()
+                    .chain(&CURVE_PRESSURES_PA)
+                    .flat_map(|&p| [(p, Some(EDGES_BOTH[0])), (p, Some(EDGES_BOTH[1]))]),
+            )
+            .collect();
+        let runs = crate::parallel::map(jobs.len(), threads(), &|k| {
+            peak_over_h(plate, jobs[k].0, jobs[k].1)
+        })
+        .into_iter()
+        .collect::<Result<Vec<f64>, HarnessError>>()?;
+        // w_max/h per pascal of the linear model.
+        let unit = runs[0] / top_pa;
+        // (linear, immovable, movable) per pressure, flat.
+        let peaks: Vec<f64> = PRESSURES_PA
+            .iter()
+            .enumerate()
+            .flat_map(|(i, &p)| [unit * p, runs[1 + 2 * i], runs[2 + 2 * i]])
+            .collect();
+        Ok(Sweep { runs, unit, peaks })
+    }
+}
+
+/// Threads for the case's parallel runs.
+fn threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// The sweep's table, and its checks of the membrane's stiffening at the top pressure.
+fn stiffening_checks(sweep: &Sweep, checks: &mut CheckList) -> Table {
+    let peaks = &sweep.peaks;
     let mut sweep_table = Table::new(&[
         "P0 [kPa]",
         "w_max/h, linear",
@@ -249,15 +330,24 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ..Check::default()
         },
     );
+    sweep_table
+}
 
-    // 3. The small-load limit: a load whose linear peak is w_max/h = 0.1 (by proportionality).
+/// Part 3: the small-load limit, a load whose linear peak is w_max/h = 0.1 (by
+/// proportionality).
+fn small_load_checks(
+    plate: &Plate,
+    sweep: &Sweep,
+    checks: &mut CheckList,
+) -> Result<(), HarnessError> {
+    let unit = sweep.unit;
     let small_pa = 0.1 / unit;
-    let small = crate::parallel::map(2, threads, &|k| {
-        peak_over_h(&plate, small_pa, Some(edges_both[k]))
+    let small = crate::parallel::map(2, threads(), &|k| {
+        peak_over_h(plate, small_pa, Some(EDGES_BOTH[k]))
     })
     .into_iter()
     .collect::<Result<Vec<f64>, HarnessError>>()?;
-    for (k, edges) in edges_both.iter().enumerate() {
+    for (k, edges) in EDGES_BOTH.iter().enumerate() {
         checks.add(
             Kind::Verification,
             format!("small_load_limit/{}", edges.name()),
@@ -281,9 +371,18 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             },
         );
     }
+    Ok(())
+}
 
-    // 4. Sec. 5.1 re-examined: the linear w_max/h at which the membrane moves the peak by the
-    // paper's ±15 % band, by linear interpolation in the sweep.
+/// Part 4: Sec. 5.1 re-examined, the linear w_max/h at which the membrane moves the peak by the
+/// paper's ±15 % band, by linear interpolation in the sweep. Returns the reading.
+fn limit_check(
+    store: &ReferenceStore,
+    plate: &Plate,
+    sweep: &Sweep,
+    checks: &mut CheckList,
+) -> Result<String, HarnessError> {
+    let (peaks, unit) = (&sweep.peaks, sweep.unit);
     let crossing = |with: usize| -> Option<f64> {
         let change = |i: usize| 1.0 - peaks[3 * i + with] / peaks[3 * i];
         (1..PRESSURES_PA.len()).find_map(|i| {
@@ -296,8 +395,8 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     };
     let limit = paper_limit(store)?;
     let at_limit_pa = limit / unit;
-    let at_limit = crate::parallel::map(2, threads, &|k| {
-        peak_over_h(&plate, at_limit_pa, Some(edges_both[k]))
+    let at_limit = crate::parallel::map(2, threads(), &|k| {
+        peak_over_h(plate, at_limit_pa, Some(EDGES_BOTH[k]))
     })
     .into_iter()
     .collect::<Result<Vec<f64>, HarnessError>>()?;
@@ -340,8 +439,13 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ),
         });
     }
-    // The dynamic peaks as curves against the load, from zero (the linear one through the
-    // origin).
+    Ok(reading)
+}
+
+/// The dynamic peaks as curves against the load, beside Levy's static curves.
+fn figure(store: &ReferenceStore, sweep: &Sweep) -> Result<Figure, HarnessError> {
+    let (runs, unit) = (&sweep.runs, sweep.unit);
+    // From zero (the linear one through the origin).
     let curve = |with: usize| -> Vec<(f64, f64)> {
         let offset = 1 + 2 * PRESSURES_PA.len();
         std::iter::once((0.0, 0.0))
@@ -361,7 +465,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         point_labels: Vec::new(),
     };
     let levy_panel = levy::static_curves(store)?;
-    let figure = Figure::new(
+    Ok(Figure::new(
         "large_deflection_thin_steel.svg",
         "Left: Fig. 8(a)'s thin steel plate (a/h = 69.4) under step pressures, the peak w_max/h of the linear model and of the von Kármán membrane against the load (10 to 100 kPa every 10; the table above holds the checked pressures). Right: the static centre deflection of the square plate against Levy's load q a⁴/(E h⁴), from zero to his largest load, with both in-plane edge conditions and his printed values",
         vec![
@@ -378,48 +482,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             levy_panel,
         ],
         2,
-    );
-    let levy_tables = levy::levy_tables(store, &mut checks)?;
-    let levy = levy::levy_points(store, &mut checks)?;
-    Ok(CaseOutput {
-        name: NAME.into(),
-        title: TITLE.into(),
-        reproduces: "Beyond the paper: the von Kármán membrane against the exact solution of its one-mode equations and its own small-load limit, Levy's (1942) static tables of the square plate (second-hand), and the paper's Sec. 5.1 statements about large deflection re-examined on Fig. 8(a)'s thin steel plate.".into(),
-        checks: checks.records,
-        sections: vec![
-            Section::new(
-                "Static one-mode response against its closed form",
-                vec![
-                    Block::Text("The square plate's one-mode membrane force is κ·W³ with κ by hand (movable κ = Eh·α⁴/8; immovable edges add Eh·α⁴/(4(1 − ν))); the static Newton solve of `src/model/membrane/mod.rs` against the real root of K·W + κ·W³ = c·q.\n\n".into()),
-                    Block::Table(static_table),
-                ],
-            ),
-            levy_tables,
-            levy,
-            Section::new(
-                "Fig. 8(a) with the membrane",
-                vec![
-                    Block::Text(format!("Step pressures on the thin plate, {MODES} × {MODES} modes, improved added mass, the exact scheme with the membrane's kicks at Δt = {} µs over {} ms.\n\n", sig(TIME_STEP_S * 1e6, 2), sig(DURATION_S * 1e3, 2))),
-                    Block::Table(sweep_table),
-                    Block::Text(format!("\n{reading}\n")),
-                ],
-            ),
-        ],
-        figures: vec![figure],
-        untestable: vec![
-            Untestable::new(
-                "Levy 1942 (NACA Report 737), first-hand, and its stress columns",
-                "the membrane and extreme-fibre bending stresses of the simply-supported square plate under uniform pressure, against the load",
-                "the report itself was not reachable here; the transcription this case checks (Tables 6, 9 and 10) carries only the centre deflection and the average edge tension",
-            ),
-            Untestable::new(
-                "Wang 1948 (NACA TN 1462)",
-                "centre deflection, membrane and extreme-fibre bending stresses of plates with a/b = 1.5 and 2 against the pressure",
-                "the report was not reachable here, and no transcription of its tables was found",
-            ),
-        ],
-        ..CaseOutput::default()
-    })
+    ))
 }
 
 /// The paper's stated validity limit w_max/h (Sec. 5.1), from the prose reference.
