@@ -191,11 +191,18 @@ pub(super) fn static_curves(
     })
 }
 
-/// Levy's Tables 6, 9 and 10 (second-hand) against the static solution; returns the section.
-pub(super) fn levy_tables(
-    store: &ReferenceStore,
-    checks: &mut CheckList,
-) -> Result<Section, HarnessError> {
+/// One row of Levy's tables (`TABLES_FILE`).
+struct LevyRow {
+    table: u32,
+    edges: InplaneEdges,
+    p_bar: f64,
+    edge_tension: bool,
+    printed: crate::reference::PrintedValue,
+    nu: f64,
+}
+
+/// The rows of `TABLES_FILE`, each field checked, naming the file, row and value.
+fn read_levy_rows(store: &ReferenceStore) -> Result<Vec<LevyRow>, HarnessError> {
     let t = store.table(TABLES_FILE)?;
     let malformed = |i: usize, message: String| -> HarnessError {
         InputError::Malformed {
@@ -204,14 +211,6 @@ pub(super) fn levy_tables(
         }
         .into()
     };
-    struct Row {
-        table: u32,
-        edges: InplaneEdges,
-        p_bar: f64,
-        edge_tension: bool,
-        printed: crate::reference::PrintedValue,
-        nu: f64,
-    }
     let mut rows = Vec::new();
     for i in 0..t.rows.len() {
         let table = t.number_where(
@@ -233,7 +232,7 @@ pub(super) fn levy_tables(
                 ));
             }
         };
-        rows.push(Row {
+        rows.push(LevyRow {
             table,
             edges,
             p_bar: t.number_where(i, "p_bar", |x| x > 0.0, "a load q a⁴/(E h⁴) > 0")?,
@@ -242,17 +241,23 @@ pub(super) fn levy_tables(
             nu: t.number_where(i, "nu", |x| x > -1.0 && x < 0.5, "-1 < ν < 0.5")?,
         });
     }
-    // One solve per load (a deflection and an edge tension share it), in ascending load per
-    // edge condition, each continued from the last.
-    let mut order: Vec<&Row> = rows.iter().collect();
+    Ok(rows)
+}
+
+/// A load of Levy's tables: its edges, and the bits of its load and ν.
+type LoadKey = (InplaneEdges, u64, u64);
+
+/// One solve per load (a deflection and an edge tension share it), in ascending load per edge
+/// condition, each continued from the last; and each load at the converged mode count too, our
+/// truncation at that load.
+fn solve_levy_loads(rows: &[LevyRow]) -> Result<Vec<(LoadKey, Solved, Solved)>, HarnessError> {
+    let mut order: Vec<&LevyRow> = rows.iter().collect();
     order.sort_by(|x, y| {
         (x.edges.name(), x.nu, x.p_bar)
             .partial_cmp(&(y.edges.name(), y.nu, y.p_bar))
             .expect("finite loads")
     });
-    // Each load also at the converged mode count: our truncation at that load.
-    type Key = (InplaneEdges, u64, u64);
-    let mut solved: Vec<(Key, Solved, Solved)> = Vec::new();
+    let mut solved: Vec<(LoadKey, Solved, Solved)> = Vec::new();
     for row in order {
         let key = (row.edges, row.p_bar.to_bits(), row.nu.to_bits());
         if solved.iter().any(|(k, _, _)| *k == key) {
@@ -277,6 +282,16 @@ pub(super) fn levy_tables(
         )?;
         solved.push((key, next, converged));
     }
+    Ok(solved)
+}
+
+/// Levy's Tables 6, 9 and 10 (second-hand) against the static solution; returns the section.
+pub(super) fn levy_tables(
+    store: &ReferenceStore,
+    checks: &mut CheckList,
+) -> Result<Section, HarnessError> {
+    let rows = read_levy_rows(store)?;
+    let solved = solve_levy_loads(&rows)?;
     let mut table = Table::new(&[
         "Levy's table",
         "in-plane edges",
