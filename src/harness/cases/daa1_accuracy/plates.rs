@@ -109,40 +109,7 @@ pub fn plate_section(
         kernel_limit_checks(checks, fluid, &kernels, &grid, &size);
     }
 
-    // The histories: exact, DAA1 baffled with each added mass, the paper's isolated plate.
-    let steps = (config.duration_s / dt_s).round() as usize;
-    let exact = baffled_plate_system(fluid, plate, &modes, dt_s).response(&config.wave, steps);
-    let run = |system: &ModalSystem| super::run_daa1(system, dt_s, config.duration_s);
-    let baffled = |added_mass: AddedMassModel| {
-        ModalSystem::plate_with_exact_added_mass(*fluid, config.wave, plate, added_mass, &grid)
-            .baffled()
-    };
-    let daa1_models = [
-        ("DAA1 baffled, Greenspon", AddedMassModel::Greenspon),
-        ("DAA1 baffled, improved", AddedMassModel::PAPER_IMPROVED),
-        (
-            "DAA1 baffled, exact added mass (uncoupled)",
-            AddedMassModel::Rayleigh,
-        ),
-        (
-            "DAA1 baffled, exact added-mass matrix (coupled)",
-            AddedMassModel::RayleighCoupled,
-        ),
-    ];
-    let mut histories: Vec<(&str, History)> = Vec::new();
-    for (label, model) in daa1_models {
-        histories.push((label, run(&baffled(model))?));
-    }
-    let isolated_label = "DAA1 isolated (the paper's model), Greenspon";
-    let isolated = ModalSystem::plate_with_exact_added_mass(
-        *fluid,
-        config.wave,
-        plate,
-        AddedMassModel::Greenspon,
-        &grid,
-    );
-    histories.push((isolated_label, run(&isolated)?));
-
+    let (exact, histories) = histories(fluid, config, &grid, dt_s)?;
     let (w_exact, t_exact) = peak_of(&exact);
     let table = super::peak_table(
         "model (centre)",
@@ -163,72 +130,8 @@ pub fn plate_section(
         ..Check::default()
     });
 
-    // Late time under a step load of the same peak pressure.
-    let p0 = config.wave.peak_pressure_pa();
-    let step = IncidentWave::Step {
-        peak_pressure_pa: p0,
-    };
-    let late_steps = (LATE_S / LATE_TIME_STEP_S).round() as usize;
-    let late_system = baffled_plate_system(fluid, plate, &modes, LATE_TIME_STEP_S);
-    let static_w: f64 = (0..n)
-        .map(|i| {
-            late_system.probe[i] * 2.0 * late_system.load_coefficient[i] * p0
-                / late_system.stiffness_n_per_m3[i]
-        })
-        .sum();
-    let exact_late = late_system
-        .response(&step, late_steps)
-        .last()
-        .map_or(f64::NAN, |s| s.w_m);
-    let daa1_late = super::run_daa1(
-        &ModalSystem::plate_with_exact_added_mass(
-            *fluid,
-            step,
-            plate,
-            AddedMassModel::RayleighCoupled,
-            &grid,
-        )
-        .baffled(),
-        LATE_TIME_STEP_S,
-        LATE_S,
-    )?
-    .samples
-    .last()
-    .map_or(f64::NAN, |s| s.w_m);
-    for (label, w) in [
-        ("exact acoustics", exact_late),
-        ("DAA1 (exact added-mass matrix)", daa1_late),
-    ] {
-        checks.add(Kind::Verification, format!("{}/static/{}", slug(short), slug(label)), Check {
-            name: format!("{short}: late time, {label} reaches the static deflection under a step load"),
-            source: format!("exact solution: static equilibrium of the same {n} modes under the blocked pressure 2P0, Σ φ_i·2c_i·P0/K_i, at t = {LATE_S} s"),
-            computed: w,
-            reference: static_w,
-            unit: "m".into(),
-            tolerance: Tolerance::relative(static_accuracy, "radiation damping leaves the oscillation below 1e-3 of the static deflection"),
-            ..Check::default()
-        });
-    }
-
-    // Convergence of the exact reference in the modes.
-    let mut convergence = Table::new(&[
-        "modes (M × M)",
-        "peak w [mm], exact acoustics",
-        "change from the previous M",
-    ]);
-    let mut previous: Option<f64> = None;
-    let window_s = convergence_window_s(config.duration_s, t_exact);
-    for m in 1..=MODES_PER_DIRECTION + 1 {
-        let s = baffled_plate_system(fluid, plate, &odd_modes(m), CONVERGENCE_TIME_STEP_S)
-            .response(
-                &config.wave,
-                (window_s / CONVERGENCE_TIME_STEP_S).round() as usize,
-            );
-        let (w, _) = peak_of(&s);
-        table_convergence_row(&mut convergence, m, w, previous);
-        previous = Some(w);
-    }
-
+    late_time_checks(checks, fluid, config, &grid, static_accuracy)?;
+    let convergence = convergence_table(fluid, config, t_exact);
     let exact_w = exact_curve(&exact, |s| s.w_m);
     let sg = |h: &History| crate::harness::curves::metrics(&exact_w, &daa1_curve(h, |s| s.w_m));
     let (w_greenspon, _) = histories[0].1.peak_deflection();
@@ -269,6 +172,170 @@ pub fn plate_section(
             .collect::<Vec<_>>(),
     );
 
+    let figure = figure(config, &exact, &histories, &exact_w, &exact_p);
+    let section = Section::new(
+        &format!("The {}, baffled", config.label),
+        vec![
+            Block::Table(table),
+            Block::Text(format!(
+                "\nEvery model has the same {n} modes, so only the fluid differs. With the exact added-mass matrix (DAA1 in Geers's matrix form), DAA1's peak is {} from exact acoustics.{greenspon_note} The isolated plate of the paper is the contrast of configuration, not of the fluid model.\n",
+                percent((w_coupled - w_exact) / w_exact)
+            )),
+            Block::Table(metrics),
+            Block::Text(metrics_note),
+            Block::Text("\nThe total pressure at the centre, the same modal sum in every model (2Pi + Σ φ_i p_i baffled, Pi + Σ φ_i p_i isolated):\n".into()),
+            Block::Table(pressure_metrics),
+            Block::Text(format!(
+                "\nThe exact reference converges in the modes (Δt = {} µs, the peak over the first {} ms, twice the peak time above):\n",
+                sig(CONVERGENCE_TIME_STEP_S * 1e6, 2),
+                sig(convergence_window_s(config.duration_s, t_exact) * 1e3, 3)
+            )),
+            Block::Table(convergence),
+        ],
+    );
+    Ok((section, figure))
+}
+
+/// The label of the paper's isolated plate among the histories.
+const ISOLATED_LABEL: &str = "DAA1 isolated (the paper's model), Greenspon";
+
+/// The histories: exact acoustics, DAA1 baffled with each added mass, the paper's isolated
+/// plate (last).
+#[allow(clippy::type_complexity)]
+fn histories(
+    fluid: &Fluid,
+    config: &PlateConfiguration,
+    grid: &crate::model::fluid::rayleigh::ModalAddedMass,
+    dt_s: f64,
+) -> Result<(Vec<RetardedSample>, Vec<(&'static str, History)>), HarnessError> {
+    let plate = &config.plate;
+    let modes = odd_modes(MODES_PER_DIRECTION);
+    let steps = (config.duration_s / dt_s).round() as usize;
+    let exact = baffled_plate_system(fluid, plate, &modes, dt_s).response(&config.wave, steps);
+    let run = |system: &ModalSystem| super::run_daa1(system, dt_s, config.duration_s);
+    let baffled = |added_mass: AddedMassModel| {
+        ModalSystem::plate_with_exact_added_mass(*fluid, config.wave, plate, added_mass, grid)
+            .baffled()
+    };
+    let daa1_models = [
+        ("DAA1 baffled, Greenspon", AddedMassModel::Greenspon),
+        ("DAA1 baffled, improved", AddedMassModel::PAPER_IMPROVED),
+        (
+            "DAA1 baffled, exact added mass (uncoupled)",
+            AddedMassModel::Rayleigh,
+        ),
+        (
+            "DAA1 baffled, exact added-mass matrix (coupled)",
+            AddedMassModel::RayleighCoupled,
+        ),
+    ];
+    let mut histories: Vec<(&'static str, History)> = Vec::new();
+    for (label, model) in daa1_models {
+        histories.push((label, run(&baffled(model))?));
+    }
+    let isolated = ModalSystem::plate_with_exact_added_mass(
+        *fluid,
+        config.wave,
+        plate,
+        AddedMassModel::Greenspon,
+        grid,
+    );
+    histories.push((ISOLATED_LABEL, run(&isolated)?));
+    Ok((exact, histories))
+}
+
+/// Late time under a step load of the same peak pressure: exact acoustics and DAA1 reach the
+/// static deflection.
+fn late_time_checks(
+    checks: &mut CheckList,
+    fluid: &Fluid,
+    config: &PlateConfiguration,
+    grid: &crate::model::fluid::rayleigh::ModalAddedMass,
+    static_accuracy: f64,
+) -> Result<(), HarnessError> {
+    let (plate, short) = (&config.plate, config.short);
+    let modes = odd_modes(MODES_PER_DIRECTION);
+    let n = modes.len();
+    let p0 = config.wave.peak_pressure_pa();
+    let step = IncidentWave::Step {
+        peak_pressure_pa: p0,
+    };
+    let late_steps = (LATE_S / LATE_TIME_STEP_S).round() as usize;
+    let late_system = baffled_plate_system(fluid, plate, &modes, LATE_TIME_STEP_S);
+    let static_w: f64 = (0..n)
+        .map(|i| {
+            late_system.probe[i] * 2.0 * late_system.load_coefficient[i] * p0
+                / late_system.stiffness_n_per_m3[i]
+        })
+        .sum();
+    let exact_late = late_system
+        .response(&step, late_steps)
+        .last()
+        .map_or(f64::NAN, |s| s.w_m);
+    let daa1_late = super::run_daa1(
+        &ModalSystem::plate_with_exact_added_mass(
+            *fluid,
+            step,
+            plate,
+            AddedMassModel::RayleighCoupled,
+            grid,
+        )
+        .baffled(),
+        LATE_TIME_STEP_S,
+        LATE_S,
+    )?
+    .samples
+    .last()
+    .map_or(f64::NAN, |s| s.w_m);
+    for (label, w) in [
+        ("exact acoustics", exact_late),
+        ("DAA1 (exact added-mass matrix)", daa1_late),
+    ] {
+        checks.add(Kind::Verification, format!("{}/static/{}", slug(short), slug(label)), Check {
+            name: format!("{short}: late time, {label} reaches the static deflection under a step load"),
+            source: format!("exact solution: static equilibrium of the same {n} modes under the blocked pressure 2P0, Σ φ_i·2c_i·P0/K_i, at t = {LATE_S} s"),
+            computed: w,
+            reference: static_w,
+            unit: "m".into(),
+            tolerance: Tolerance::relative(static_accuracy, "radiation damping leaves the oscillation below 1e-3 of the static deflection"),
+            ..Check::default()
+        });
+    }
+    Ok(())
+}
+
+/// Convergence of the exact reference in the modes, over twice the peak time `t_exact`.
+fn convergence_table(fluid: &Fluid, config: &PlateConfiguration, t_exact: f64) -> Table {
+    let plate = &config.plate;
+    let mut convergence = Table::new(&[
+        "modes (M × M)",
+        "peak w [mm], exact acoustics",
+        "change from the previous M",
+    ]);
+    let mut previous: Option<f64> = None;
+    let window_s = convergence_window_s(config.duration_s, t_exact);
+    for m in 1..=MODES_PER_DIRECTION + 1 {
+        let s = baffled_plate_system(fluid, plate, &odd_modes(m), CONVERGENCE_TIME_STEP_S)
+            .response(
+                &config.wave,
+                (window_s / CONVERGENCE_TIME_STEP_S).round() as usize,
+            );
+        let (w, _) = peak_of(&s);
+        table_convergence_row(&mut convergence, m, w, previous);
+        previous = Some(w);
+    }
+    convergence
+}
+
+/// The figure: deflection and pressure of every model, and each baffled model minus exact.
+fn figure(
+    config: &PlateConfiguration,
+    exact: &[RetardedSample],
+    histories: &[(&'static str, History)],
+    exact_w: &Curve,
+    exact_p: &Curve,
+) -> Figure {
+    let n = odd_modes(MODES_PER_DIRECTION).len();
     let exact_series = |f: &dyn Fn(&RetardedSample) -> f64| Series {
         label: "exact acoustics, baffled".into(),
         points: exact
@@ -280,12 +347,12 @@ pub fn plate_section(
         point_labels: Vec::new(),
     };
     let mut w_series = vec![exact_series(&|s| s.w_m * 1e3)];
-    for (label, h) in &histories {
+    for (label, h) in histories {
         w_series.push(history_series(label, h, |s| s.w_m * 1e3));
     }
     let mut p_series = vec![exact_series(&|s| s.p_total_pa / 1e6)];
     // The same models in the same order (and colours) as the deflection panel.
-    for (label, h) in &histories {
+    for (label, h) in histories {
         p_series.push(history_series(label, h, |s| s.p_total_pa / 1e6));
     }
     // What the top panels cannot show (the DAA1 curves lie within a line width of each
@@ -299,7 +366,7 @@ pub fn plate_section(
                 markers: false,
                 point_labels: Vec::new(),
             }];
-            for (label, h) in histories.iter().filter(|(l, _)| *l != isolated_label) {
+            for (label, h) in histories.iter().filter(|(l, _)| *l != ISOLATED_LABEL) {
                 series.push(Series {
                     label: label.to_string(),
                     points: h
@@ -313,9 +380,9 @@ pub fn plate_section(
             }
             series
         };
-    let w_difference = difference_series(&exact_w, &|s| s.w_m, 1e6);
-    let p_difference = difference_series(&exact_p, &|s| s.p_total_pa, 1e-6);
-    let figure = Figure::new(
+    let w_difference = difference_series(exact_w, &|s| s.w_m, 1e6);
+    let p_difference = difference_series(exact_p, &|s| s.p_total_pa, 1e-6);
+    Figure::new(
         config.figure_file,
         &format!(
             "How good is DAA1? The {}, in an infinite baffle ({n} modes): exact acoustics against DAA1 with each added mass, and the paper's isolated plate",
@@ -348,29 +415,7 @@ pub fn plate_section(
             },
         ],
         2,
-    );
-
-    let section = Section::new(
-        &format!("The {}, baffled", config.label),
-        vec![
-            Block::Table(table),
-            Block::Text(format!(
-                "\nEvery model has the same {n} modes, so only the fluid differs. With the exact added-mass matrix (DAA1 in Geers's matrix form), DAA1's peak is {} from exact acoustics.{greenspon_note} The isolated plate of the paper is the contrast of configuration, not of the fluid model.\n",
-                percent((w_coupled - w_exact) / w_exact)
-            )),
-            Block::Table(metrics),
-            Block::Text(metrics_note),
-            Block::Text("\nThe total pressure at the centre, the same modal sum in every model (2Pi + Σ φ_i p_i baffled, Pi + Σ φ_i p_i isolated):\n".into()),
-            Block::Table(pressure_metrics),
-            Block::Text(format!(
-                "\nThe exact reference converges in the modes (Δt = {} µs, the peak over the first {} ms, twice the peak time above):\n",
-                sig(CONVERGENCE_TIME_STEP_S * 1e6, 2),
-                sig(convergence_window_s(config.duration_s, t_exact) * 1e3, 3)
-            )),
-            Block::Table(convergence),
-        ],
-    );
-    Ok((section, figure))
+    )
 }
 
 /// The kernels' early-time limit (ρw·cw·I) and late-time limit (the grid's modal added-mass
