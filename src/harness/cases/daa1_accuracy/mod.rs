@@ -103,6 +103,27 @@ fn run_daa1(system: &ModalSystem, dt: f64, duration: f64) -> Result<History, Har
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let mut checks = CheckList::new(NAME);
+    let (rigid, rigid_figure) = rigid_section(&mut checks)?;
+    let mut sections = vec![rigid];
+    let mut figures = vec![rigid_figure];
+    plate_sections(store, &mut checks, &mut sections, &mut figures)?;
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Beyond the paper: DAA1 (Eq. (5)) measured against exact linear acoustics of the baffled plate (the retarded Rayleigh integral): the Sec. 3.1 rigid plate, the Sec. 3.2 steel plate and the Sec. 3.3 CFRP plate; the isolated configuration of the paper for contrast.".into(),
+        checks: checks.records,
+        sections,
+        figures,
+        notes: vec![
+            "The plates are compared on 3 × 3 odd modes (the paper's M = 3, Sec. 4.3), exact acoustics and DAA1 alike; the pressures are modal sums at the centre, converged in the modes more slowly than the deflection.".into(),
+        ],
+        ..CaseOutput::default()
+    })
+}
+
+/// The Sec. 3.1 rigid plate, baffled: the early kernel, the peak against exact acoustics, the
+/// late time, cavitation; its section and figure.
+fn rigid_section(checks: &mut CheckList) -> Result<(Section, Figure), HarnessError> {
     let wave = paper::rigid_plate_wave();
     let fluid = paper::RIGID_PLATE_WATER;
     let a = paper::RIGID_PLATE_SIDE_M;
@@ -158,31 +179,8 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         ..Check::default()
     });
 
-    // Late time: a step load, both to the static deflection 2P0/K.
-    let p0 = wave.peak_pressure_pa();
-    let step = IncidentWave::Step {
-        peak_pressure_pa: p0,
-    };
-    let k = paper::rigid_plate(paper::rigid_plate_spring_readings()[0].1).areal_stiffness_n_per_m3;
-    let static_w = 2.0 * p0 / k;
-    let exact_late = exact_history(&step, 1e-6, LATE_S);
-    let daa1_late = run_daa1(&daa1(step, true, true), 1e-6, LATE_S)?;
-    let w_exact_late = exact_late.last().map_or(f64::NAN, |s| s.w_m);
-    let w_daa1_late = daa1_late.samples.last().map_or(f64::NAN, |s| s.w_m);
-    for (label, w) in [("exact acoustics", w_exact_late), ("DAA1", w_daa1_late)] {
-        checks.add(Kind::Verification, format!("rigid/static/{}", slug(label)), Check {
-            name: format!("late time: {label} reaches the static deflection 2P0/K under a step load"),
-            source: format!("exact solution: static equilibrium of the baffled plate, 2P0/K, at t = {LATE_S} s"),
-            computed: w,
-            reference: static_w,
-            unit: "m".into(),
-            tolerance: Tolerance::relative(STATIC_ACCURACY, "0.2 s of radiation damping leaves the oscillation below 1e-3 of the static deflection"),
-            expected: Expected::Pass,
-            ..Check::default()
-        });
-    }
-
-    let (cavitation_table, cavitation_note) = cavitation_comparison(&mut checks, &wave)?;
+    rigid_late_time_checks(checks, &wave)?;
+    let (cavitation_table, cavitation_note) = cavitation_comparison(checks, &wave)?;
 
     let (metrics, metrics_note) = metrics_table(&[
         (
@@ -218,32 +216,8 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         ),
     )]);
 
-    let exact_series = Series {
-        label: "exact acoustics, baffled".into(),
-        points: exact
-            .iter()
-            .step_by(10)
-            .map(|s| (s.t_s * 1e3, s.w_m * 1e3))
-            .collect(),
-        markers: false,
-        point_labels: Vec::new(),
-    };
-    let mut series = vec![exact_series];
-    for (label, h) in models {
-        series.push(history_series(label, h, |s| s.w_m * 1e3));
-    }
-    let figure = Figure::new(
-        "daa1_accuracy_rigid.svg",
-        "How good is DAA1? The Sec. 3.1 rigid plate in an infinite baffle: exact acoustics against DAA1 (exact and the paper's added mass), and the paper's isolated plate",
-        vec![Panel {
-            title: "rigid plate, P0 = 75 MPa, τ = 0.21 ms".into(),
-            x_label: "t [ms]".into(),
-            y_label: "w [mm]".into(),
-            series,
-        }],
-        1,
-    );
-    let mut sections = vec![Section::new(
+    let figure = rigid_figure(&exact, &models);
+    let section = Section::new(
         "The Sec. 3.1 rigid plate, baffled",
         vec![
             Block::Table(table),
@@ -258,8 +232,74 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             Block::Text(cavitation_note),
             Block::Table(cavitation_table),
         ],
-    )];
-    let mut figures = vec![figure];
+    );
+    Ok((section, figure))
+}
+
+/// Late time: a step load, both to the static deflection 2P0/K.
+fn rigid_late_time_checks(checks: &mut CheckList, wave: &IncidentWave) -> Result<(), HarnessError> {
+    let p0 = wave.peak_pressure_pa();
+    let step = IncidentWave::Step {
+        peak_pressure_pa: p0,
+    };
+    let k = paper::rigid_plate(paper::rigid_plate_spring_readings()[0].1).areal_stiffness_n_per_m3;
+    let static_w = 2.0 * p0 / k;
+    let exact_late = exact_history(&step, 1e-6, LATE_S);
+    let daa1_late = run_daa1(&daa1(step, true, true), 1e-6, LATE_S)?;
+    let w_exact_late = exact_late.last().map_or(f64::NAN, |s| s.w_m);
+    let w_daa1_late = daa1_late.samples.last().map_or(f64::NAN, |s| s.w_m);
+    for (label, w) in [("exact acoustics", w_exact_late), ("DAA1", w_daa1_late)] {
+        checks.add(Kind::Verification, format!("rigid/static/{}", slug(label)), Check {
+            name: format!("late time: {label} reaches the static deflection 2P0/K under a step load"),
+            source: format!("exact solution: static equilibrium of the baffled plate, 2P0/K, at t = {LATE_S} s"),
+            computed: w,
+            reference: static_w,
+            unit: "m".into(),
+            tolerance: Tolerance::relative(STATIC_ACCURACY, "0.2 s of radiation damping leaves the oscillation below 1e-3 of the static deflection"),
+            expected: Expected::Pass,
+            ..Check::default()
+        });
+    }
+    Ok(())
+}
+
+/// The rigid plate's deflection: exact acoustics and every DAA1 model.
+fn rigid_figure(exact: &[RetardedSample], models: &[(&str, &History); 3]) -> Figure {
+    let exact_series = Series {
+        label: "exact acoustics, baffled".into(),
+        points: exact
+            .iter()
+            .step_by(10)
+            .map(|s| (s.t_s * 1e3, s.w_m * 1e3))
+            .collect(),
+        markers: false,
+        point_labels: Vec::new(),
+    };
+    let mut series = vec![exact_series];
+    for &(label, h) in models {
+        series.push(history_series(label, h, |s| s.w_m * 1e3));
+    }
+    Figure::new(
+        "daa1_accuracy_rigid.svg",
+        "How good is DAA1? The Sec. 3.1 rigid plate in an infinite baffle: exact acoustics against DAA1 (exact and the paper's added mass), and the paper's isolated plate",
+        vec![Panel {
+            title: "rigid plate, P0 = 75 MPa, τ = 0.21 ms".into(),
+            x_label: "t [ms]".into(),
+            y_label: "w [mm]".into(),
+            series,
+        }],
+        1,
+    )
+}
+
+/// The steel and CFRP plates of Secs. 3.2 and 3.3, baffled, side by side: their checks,
+/// sections and figures appended in this order.
+fn plate_sections(
+    store: &ReferenceStore,
+    checks: &mut CheckList,
+    sections: &mut Vec<Section>,
+    figures: &mut Vec<Figure>,
+) -> Result<(), HarnessError> {
     let paper_data = Paper::load(store)?;
     let configurations = [
         plates::PlateConfiguration {
@@ -307,18 +347,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         sections.push(section);
         figures.push(figure);
     }
-    Ok(CaseOutput {
-        name: NAME.into(),
-        title: TITLE.into(),
-        reproduces: "Beyond the paper: DAA1 (Eq. (5)) measured against exact linear acoustics of the baffled plate (the retarded Rayleigh integral): the Sec. 3.1 rigid plate, the Sec. 3.2 steel plate and the Sec. 3.3 CFRP plate; the isolated configuration of the paper for contrast.".into(),
-        checks: checks.records,
-        sections,
-        figures,
-        notes: vec![
-            "The plates are compared on 3 × 3 odd modes (the paper's M = 3, Sec. 4.3), exact acoustics and DAA1 alike; the pressures are modal sums at the centre, converged in the modes more slowly than the deflection.".into(),
-        ],
-        ..CaseOutput::default()
-    })
+    Ok(())
 }
 
 /// The rigid plate with cavitation (the total pressure limited at zero, Sec. 3.1) under exact
