@@ -190,7 +190,6 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;
     let cutoff = prose.get("rigid_cavitation_cutoff_time")?;
-    let taylor_time = prose.get("rigid_taylor_agreement_time")?;
     let mut checks = CheckList::new(NAME);
 
     // Interpretation of the spring, decided by the cut-off time.
@@ -200,157 +199,31 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "spring_reading",
         "spring reading gated is the best supported",
     );
-
-    let k = paper::rigid_plate_spring_readings()[0].1;
-    let sys = paper::rigid_plate_system(k);
-    let nsfd_cav = run_scheme(&sys, Scheme::Nsfd, true)?;
-    let nsfd = run_scheme(&sys, Scheme::Nsfd, false)?;
-    let exact = run_scheme(&sys, Scheme::Exact, false)?;
-    let wave = paper::rigid_plate_wave();
-    let ms = paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2;
-    let taylor_sys = ModalSystem::taylor_rigid(paper::RIGID_PLATE_WATER, wave, ms, k);
-    let taylor = run_scheme(&taylor_sys, Scheme::Exact, false)?;
-
-    let t_cut = nsfd_cav.first_cavitation_s.unwrap_or(f64::NAN);
-    checks.add(Kind::Reproduction, "prose/cavitation_cutoff_time", Check {
-        name: "DAA1 cavitation cut-off time".into(),
-        source: cutoff.source(),
-        computed: t_cut,
-        reference: cutoff.si(1e-3),
-        unit: "s".into(),
-        tolerance: cutoff.tolerance(1e-3),
-        claim: Some(Claim::new(
-            "Sec. 3.1",
-            "The change in the behavior of the plate caused by cavitation can be clearly observed when the pressure has been cut-off at about 1.4 ms",
-        )),
-        ..Check::default()
-    });
-    let tau = wave.decay_time_s();
-    let psi = paper::RIGID_PLATE_WATER.fsi_parameter(tau, ms);
-    checks.add(Kind::Reproduction, "prose/taylor_cavitation_time", Check {
-        name: "Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)".into(),
-        source: taylor_time.source(),
-        computed: cavitation_time_s(tau, psi),
-        reference: taylor_time.si(1e-6),
-        unit: "s".into(),
-        tolerance: taylor_time.tolerance(1e-6),
-        claim: Some(Claim::new(
-            "Sec. 3.1",
-            "which is approximately the same as the first appearance of cavitation on the fluid-structure interface",
-        )),
-        ..Check::default()
-    });
-    let p0 = wave.peak_pressure_pa();
-    let daa1_v = history_curve(&nsfd_cav, |s| s.v_m_per_s);
-    let taylor_v = history_curve(&taylor, |s| s.v_m_per_s);
-    parting_check(
-        &mut checks,
-        "prose/taylor_velocity_parting",
-        "Taylor velocity parts from DAA1",
-        &daa1_v,
-        &taylor_v,
-        &taylor_time,
-        1e-6,
-        |_| Expected::Pass,
-        Some(Claim::new(
-            "Sec. 3.1",
-            "the velocity, acceleration and total pressure profiles are comparable to the DAA-based solutions until about 32 μs",
-        )),
+    let r = RigidRuns::run()?;
+    let RigidRuns {
+        k,
+        sys,
+        nsfd_cav,
+        nsfd,
+        exact,
+        taylor,
+    } = &r;
+    let (k, ms, wave) = (
+        *k,
+        paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2,
+        paper::rigid_plate_wave(),
     );
-    // Pressure and acceleration part at times too sensitive to the threshold to gate on.
-    let parting_notes = [
-        parting_note(
-            "Taylor total pressure",
-            &history_curve(&nsfd_cav, |s| s.p_total_pa / p0),
-            &history_curve(&taylor, |s| s.p_total_pa / p0),
-        ),
-        parting_note(
-            "Taylor acceleration",
-            &history_curve(&nsfd_cav, |s| s.a_m_per_s2),
-            &history_curve(&taylor, |s| s.a_m_per_s2),
-        ),
-    ];
-    // The step the NSFD run took, read off its every-step samples (not the constant it was
-    // asked for).
-    let step_taken = nsfd
-        .samples
-        .windows(2)
-        .map(|p| p[1].t_s - p[0].t_s)
-        .fold(0.0, f64::max);
-    checks.add(Kind::Verification, "step_rule", Check {
-        name: "time step within the paper's rule pi/(200 omega)".into(),
-        source: "Sec. 2.1: \"the step size required ... is estimated as Δt ≤ π/(200ω)\"; computed: the largest spacing of the NSFD run's every-step samples".into(),
-        computed: step_taken,
-        reference: sys.paper_step_rule_s(),
-        unit: "s".into(),
-        relation: Relation::AtMost,
-        tolerance: Tolerance::absolute(0.0, "a bound"),
-        ..Check::default()
-    });
+    let p0 = wave.peak_pressure_pa();
+    let psi = paper::RIGID_PLATE_WATER.fsi_parameter(wave.decay_time_s(), ms);
+    let t_cut = nsfd_cav.first_cavitation_s.unwrap_or(f64::NAN);
+    let parting_notes = prose_checks(&prose, &r, &mut checks)?;
+    scheme_checks(&r, &mut checks);
+    piston_check(&prose, &mut checks)?;
+    let daa1_v = history_curve(nsfd_cav, |s| s.v_m_per_s);
+    let taylor_v = history_curve(taylor, |s| s.v_m_per_s);
     let (w_nsfd, _) = nsfd.peak_deflection();
     let (w_exact, t_exact) = exact.peak_deflection();
-    let lag = step_taken * sys.fluid.impedance_pa_s_per_m() / ms;
-    checks.add(Kind::Verification, "nsfd_vs_exact", Check {
-        name: "NSFD peak deflection equals the exact solution at the paper's step".into(),
-        source: "Sec. 1: \"The use of NSFD scheme ensures the exactness of the solutions\"; reference: exact exponential integrator (exact solution)".into(),
-        computed: w_nsfd,
-        reference: w_exact,
-        unit: "m".into(),
-        tolerance: Tolerance::relative(1e-9, "exactness, up to the rounding of a 40 000-step run"),
-        expected: Expected::KnownDiscrepancy {
-            cause: "as printed, NSFD holds the forcing over each step and lags the pressure update by one step: first order, not exact (the verification tests measure order 1.0)".into(),
-            // The lag delays the radiation damping ρw·cw·V/ms of the early-time (Taylor) phase,
-            // whose time scale is ms/(ρw·cw): the first-order error is of order Δt·ρw·cw/ms.
-            band: crate::harness::compare::Band::relative(
-                -2.0 * lag,
-                0.0,
-                format!(
-                    "a first-order lag of the radiation term: NSFD's peak below the exact one by at most twice Δt·ρw·cw/ms = {} (0.66 % measured)",
-                    percent(lag)
-                ),
-            ),
-        },
-        claim: Some(Claim::new(
-            "Sec. 1 / 2.1",
-            "The use of NSFD scheme ensures the exactness of the solutions",
-        )),
-        ..Check::default()
-    });
-
-    // The added mass the paper takes from LS-DYNA/USA against the exact baffled square piston.
-    let ratio = prose.get("rigid_added_mass_ratio")?;
-    let side = paper::RIGID_PLATE_SIDE_M;
-    let piston = piston_added_mass_kg_per_m2(&paper::RIGID_PLATE_WATER, side, side) / ms;
-    checks.add(Kind::BeyondThePaper, "added_mass/exact_piston", Check {
-        name: "LS-DYNA/USA added mass Mf/ms vs the exact baffled square piston".into(),
-        source: format!(
-            "{}; computed: the exact incompressible added mass of a rigid {side} m square piston in an infinite rigid baffle, 0.473201·ρw·a/ms (closed form)",
-            ratio.source()
-        ),
-        computed: piston,
-        reference: ratio.si(1.0),
-        unit: "1".into(),
-        tolerance: ratio.tolerance(1.0),
-        expected: Expected::KnownDiscrepancy {
-            cause: format!(
-                "the exact baffled-piston value is {}, {} below the {} the paper retrieves from LS-DYNA/USA; the paper does not describe LS-DYNA/USA's fluid model of this plate (baffle, wetted faces, boundary-element mesh), so the source of the difference is not identified; Mf/ms enters our runs as the paper's input {}",
-                sig(piston, 4),
-                percent((ratio.si(1.0) - piston) / ratio.si(1.0)),
-                ratio.printed.as_printed(),
-                ratio.printed.as_printed()
-            ),
-            // No cause identified: the gap measured when it was declared, ± the printed
-            // rounding, so that any change of either value is a change to review.
-            band: crate::harness::compare::Band::relative_around(
-                DECLARED_PISTON_GAP,
-                0.005 / 6.25 + 1e-4,
-                "no cause identified: the gap measured when it was declared (−15.71 %) ± the printed rounding of 6.25 and 1e-4 (the exact value is a closed form), so that a change of either is reviewed",
-            ),
-        },
-        ..Check::default()
-    });
-
-    let (figure, slots) = fig3(&nsfd, &nsfd_cav, &taylor, p0);
+    let (figure, slots) = fig3(nsfd, nsfd_cav, taylor, p0);
     let slot_table = figure_slot_checks(store, &slots, &mut checks)?;
     let summary = format!(
         "Areal stiffness (gated reading) K = {} N/m³, ω = {} rad/s; ψ = ρw·cw·τ/ms = {}. \
@@ -368,13 +241,13 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let (metrics, metrics_note) = metrics_table(&[
         (
             "displacement: exact → NSFD (Δt = 0.1 µs), no cavitation",
-            &history_curve(&exact, |s| s.w_m),
-            &history_curve(&nsfd, |s| s.w_m),
+            &history_curve(exact, |s| s.w_m),
+            &history_curve(nsfd, |s| s.w_m),
         ),
         (
             "displacement: DAA1 without → with cavitation",
-            &history_curve(&nsfd, |s| s.w_m),
-            &history_curve(&nsfd_cav, |s| s.w_m),
+            &history_curve(nsfd, |s| s.w_m),
+            &history_curve(nsfd_cav, |s| s.w_m),
         ),
         (
             "velocity: DAA1 with cavitation → Taylor",
@@ -425,4 +298,201 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ),
         ],
     })
+}
+
+/// The runs of the case at the gated spring reading: DAA1 by NSFD with and without
+/// cavitation, the exact integrator, and Taylor 1D.
+struct RigidRuns {
+    /// The areal spring stiffness \[N/m³\].
+    k: f64,
+    sys: ModalSystem,
+    nsfd_cav: History,
+    nsfd: History,
+    exact: History,
+    taylor: History,
+}
+
+impl RigidRuns {
+    fn run() -> Result<RigidRuns, HarnessError> {
+        let k = paper::rigid_plate_spring_readings()[0].1;
+        let sys = paper::rigid_plate_system(k);
+        let nsfd_cav = run_scheme(&sys, Scheme::Nsfd, true)?;
+        let nsfd = run_scheme(&sys, Scheme::Nsfd, false)?;
+        let exact = run_scheme(&sys, Scheme::Exact, false)?;
+        let wave = paper::rigid_plate_wave();
+        let ms = paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2;
+        let taylor_sys = ModalSystem::taylor_rigid(paper::RIGID_PLATE_WATER, wave, ms, k);
+        let taylor = run_scheme(&taylor_sys, Scheme::Exact, false)?;
+        Ok(RigidRuns {
+            k,
+            sys,
+            nsfd_cav,
+            nsfd,
+            exact,
+            taylor,
+        })
+    }
+}
+
+/// The stated cut-off and Taylor times, and Taylor's velocity parting from DAA1; returns the
+/// notes of the pressure's and acceleration's parting.
+fn prose_checks(
+    prose: &Prose,
+    r: &RigidRuns,
+    checks: &mut CheckList,
+) -> Result<[String; 2], HarnessError> {
+    let cutoff = prose.get("rigid_cavitation_cutoff_time")?;
+    let taylor_time = prose.get("rigid_taylor_agreement_time")?;
+    let (nsfd_cav, taylor) = (&r.nsfd_cav, &r.taylor);
+    let wave = paper::rigid_plate_wave();
+    let ms = paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2;
+    let t_cut = nsfd_cav.first_cavitation_s.unwrap_or(f64::NAN);
+    checks.add(Kind::Reproduction, "prose/cavitation_cutoff_time", Check {
+        name: "DAA1 cavitation cut-off time".into(),
+        source: cutoff.source(),
+        computed: t_cut,
+        reference: cutoff.si(1e-3),
+        unit: "s".into(),
+        tolerance: cutoff.tolerance(1e-3),
+        claim: Some(Claim::new(
+            "Sec. 3.1",
+            "The change in the behavior of the plate caused by cavitation can be clearly observed when the pressure has been cut-off at about 1.4 ms",
+        )),
+        ..Check::default()
+    });
+    let tau = wave.decay_time_s();
+    let psi = paper::RIGID_PLATE_WATER.fsi_parameter(tau, ms);
+    checks.add(Kind::Reproduction, "prose/taylor_cavitation_time", Check {
+        name: "Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)".into(),
+        source: taylor_time.source(),
+        computed: cavitation_time_s(tau, psi),
+        reference: taylor_time.si(1e-6),
+        unit: "s".into(),
+        tolerance: taylor_time.tolerance(1e-6),
+        claim: Some(Claim::new(
+            "Sec. 3.1",
+            "which is approximately the same as the first appearance of cavitation on the fluid-structure interface",
+        )),
+        ..Check::default()
+    });
+    let p0 = wave.peak_pressure_pa();
+    let daa1_v = history_curve(nsfd_cav, |s| s.v_m_per_s);
+    let taylor_v = history_curve(taylor, |s| s.v_m_per_s);
+    parting_check(
+        checks,
+        "prose/taylor_velocity_parting",
+        "Taylor velocity parts from DAA1",
+        &daa1_v,
+        &taylor_v,
+        &taylor_time,
+        1e-6,
+        |_| Expected::Pass,
+        Some(Claim::new(
+            "Sec. 3.1",
+            "the velocity, acceleration and total pressure profiles are comparable to the DAA-based solutions until about 32 μs",
+        )),
+    );
+    // Pressure and acceleration part at times too sensitive to the threshold to gate on.
+    let parting_notes = [
+        parting_note(
+            "Taylor total pressure",
+            &history_curve(nsfd_cav, |s| s.p_total_pa / p0),
+            &history_curve(taylor, |s| s.p_total_pa / p0),
+        ),
+        parting_note(
+            "Taylor acceleration",
+            &history_curve(nsfd_cav, |s| s.a_m_per_s2),
+            &history_curve(taylor, |s| s.a_m_per_s2),
+        ),
+    ];
+    Ok(parting_notes)
+}
+
+/// The paper's step rule and NSFD against the exact integrator at the paper's step.
+fn scheme_checks(r: &RigidRuns, checks: &mut CheckList) {
+    let (nsfd, exact, sys) = (&r.nsfd, &r.exact, &r.sys);
+    let ms = paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2;
+    // The step the NSFD run took, read off its every-step samples (not the constant it was
+    // asked for).
+    let step_taken = nsfd
+        .samples
+        .windows(2)
+        .map(|p| p[1].t_s - p[0].t_s)
+        .fold(0.0, f64::max);
+    checks.add(Kind::Verification, "step_rule", Check {
+        name: "time step within the paper's rule pi/(200 omega)".into(),
+        source: "Sec. 2.1: \"the step size required ... is estimated as Δt ≤ π/(200ω)\"; computed: the largest spacing of the NSFD run's every-step samples".into(),
+        computed: step_taken,
+        reference: sys.paper_step_rule_s(),
+        unit: "s".into(),
+        relation: Relation::AtMost,
+        tolerance: Tolerance::absolute(0.0, "a bound"),
+        ..Check::default()
+    });
+    let (w_nsfd, _) = nsfd.peak_deflection();
+    let (w_exact, _) = exact.peak_deflection();
+    let lag = step_taken * sys.fluid.impedance_pa_s_per_m() / ms;
+    checks.add(Kind::Verification, "nsfd_vs_exact", Check {
+        name: "NSFD peak deflection equals the exact solution at the paper's step".into(),
+        source: "Sec. 1: \"The use of NSFD scheme ensures the exactness of the solutions\"; reference: exact exponential integrator (exact solution)".into(),
+        computed: w_nsfd,
+        reference: w_exact,
+        unit: "m".into(),
+        tolerance: Tolerance::relative(1e-9, "exactness, up to the rounding of a 40 000-step run"),
+        expected: Expected::KnownDiscrepancy {
+            cause: "as printed, NSFD holds the forcing over each step and lags the pressure update by one step: first order, not exact (the verification tests measure order 1.0)".into(),
+            // The lag delays the radiation damping ρw·cw·V/ms of the early-time (Taylor) phase,
+            // whose time scale is ms/(ρw·cw): the first-order error is of order Δt·ρw·cw/ms.
+            band: crate::harness::compare::Band::relative(
+                -2.0 * lag,
+                0.0,
+                format!(
+                    "a first-order lag of the radiation term: NSFD's peak below the exact one by at most twice Δt·ρw·cw/ms = {} (0.66 % measured)",
+                    percent(lag)
+                ),
+            ),
+        },
+        claim: Some(Claim::new(
+            "Sec. 1 / 2.1",
+            "The use of NSFD scheme ensures the exactness of the solutions",
+        )),
+        ..Check::default()
+    });
+}
+
+/// The added mass the paper takes from LS-DYNA/USA against the exact baffled square piston.
+fn piston_check(prose: &Prose, checks: &mut CheckList) -> Result<(), HarnessError> {
+    let ms = paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2;
+    let ratio = prose.get("rigid_added_mass_ratio")?;
+    let side = paper::RIGID_PLATE_SIDE_M;
+    let piston = piston_added_mass_kg_per_m2(&paper::RIGID_PLATE_WATER, side, side) / ms;
+    checks.add(Kind::BeyondThePaper, "added_mass/exact_piston", Check {
+        name: "LS-DYNA/USA added mass Mf/ms vs the exact baffled square piston".into(),
+        source: format!(
+            "{}; computed: the exact incompressible added mass of a rigid {side} m square piston in an infinite rigid baffle, 0.473201·ρw·a/ms (closed form)",
+            ratio.source()
+        ),
+        computed: piston,
+        reference: ratio.si(1.0),
+        unit: "1".into(),
+        tolerance: ratio.tolerance(1.0),
+        expected: Expected::KnownDiscrepancy {
+            cause: format!(
+                "the exact baffled-piston value is {}, {} below the {} the paper retrieves from LS-DYNA/USA; the paper does not describe LS-DYNA/USA's fluid model of this plate (baffle, wetted faces, boundary-element mesh), so the source of the difference is not identified; Mf/ms enters our runs as the paper's input {}",
+                sig(piston, 4),
+                percent((ratio.si(1.0) - piston) / ratio.si(1.0)),
+                ratio.printed.as_printed(),
+                ratio.printed.as_printed()
+            ),
+            // No cause identified: the gap measured when it was declared, ± the printed
+            // rounding, so that any change of either value is a change to review.
+            band: crate::harness::compare::Band::relative_around(
+                DECLARED_PISTON_GAP,
+                0.005 / 6.25 + 1e-4,
+                "no cause identified: the gap measured when it was declared (−15.71 %) ± the printed rounding of 6.25 and 1e-4 (the exact value is a closed form), so that a change of either is reviewed",
+            ),
+        },
+        ..Check::default()
+    });
+    Ok(())
 }
