@@ -252,29 +252,147 @@ pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let prose = Prose::load(store)?;
-    let t1d = prose.get("steel_taylor1d_agreement_time")?;
-    let t2d = prose.get("steel_taylor2d_agreement_time")?;
     let plate = Paper::load(store)?.steel_plate(paper::THICK_SIDE_M);
     let wave = paper::steel_step_wave();
     let p0 = wave.peak_pressure_pa();
     let water = Fluid::SEA_WATER;
     let mut checks = CheckList::new(NAME);
-
-    let daa1_sys = ModalSystem::plate(water, wave, &plate, MODES, AddedMassModel::Greenspon);
-    let daa1 = run_scheme(&daa1_sys, Scheme::Nsfd)?;
-    let exact = run_scheme(&daa1_sys, Scheme::Exact)?;
-    let k11 = plate.modal_stiffness_n_per_m3(Mode { m: 1, n: 1 });
-    let taylor1d = run_scheme(
-        &ModalSystem::taylor_rigid(water, wave, plate.areal_mass_kg_per_m2(), k11),
-        Scheme::Exact,
-    )?;
-    let taylor2d = run_scheme(
-        &ModalSystem::taylor_plate(water, wave, &plate, MODES),
-        Scheme::Exact,
-    )?;
-
+    let r = StepRuns::run(&plate)?;
+    let StepRuns {
+        k11,
+        daa1,
+        exact,
+        taylor1d,
+        taylor2d,
+    } = &r;
+    let k11 = *k11;
     let (w_nsfd, t_nsfd) = daa1.peak_deflection();
     let (w_exact, t_exact) = exact.peak_deflection();
+    early_time_checks(&prose, &r, &mut checks)?;
+    let study = mode_checks(&plate, p0, &mut checks)?;
+    let runs = &study.runs;
+    let daa1_w = history_curve(daa1, |s| s.w_m);
+    // Beyond the paper: the four added-mass models in the time domain.
+    let added_mass = added_mass_study(water, wave, &plate, MODES, DURATION_S)?;
+    added_mass.checks(&mut checks, NAME);
+
+    let (mut figures, slots) = figures(daa1, taylor1d, taylor2d, runs, p0);
+    figures.push(Figure::new(
+        "exact_added_mass_steel_step.svg",
+        "Steel plate, 2.5 MPa step, 36 modes: the four added-mass models (exact integrator, Δt = 1 µs)",
+        added_mass.panels("steel step", p0),
+        2,
+    ));
+    let slot_table = figure_slot_checks(store, &slots, &mut checks)?;
+    let summary = format!(
+        "Peak central deflection {} mm at {} ms (NSFD, Δt = 0.1 µs; exact: {} mm at {} ms); w_max/h = {}. \
+         Taylor 1D uses K = ms·ω11² = {} N/m³ (in-air fundamental).\n",
+        sig(w_nsfd * 1e3, 5),
+        sig(t_nsfd * 1e3, 4),
+        sig(w_exact * 1e3, 5),
+        sig(t_exact * 1e3, 4),
+        sig(w_nsfd / plate.thickness_m(), 4),
+        sig(k11, 5)
+    );
+    let (metrics, metrics_note) = metrics_table(&[
+        (
+            "deflection: exact → NSFD (Δt = 0.1 µs)",
+            &history_curve(exact, |s| s.w_m),
+            &daa1_w,
+        ),
+        (
+            "deflection: DAA1 → Taylor 1D rigid",
+            &daa1_w,
+            &history_curve(taylor1d, |s| s.w_m),
+        ),
+        (
+            "deflection: DAA1 → Taylor 2D",
+            &daa1_w,
+            &history_curve(taylor2d, |s| s.w_m),
+        ),
+    ]);
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Fig. 4: DAA1 (Eqs. (25a)–(25d), 36 modes, Greenspon) against Taylor 1D and 2D for the steel plate under a 2.5 MPa step; \
+                     Fig. 7: the effect of the number of modes on the central deflection and on the scattered pressure."
+            .into(),
+        checks: checks.records,
+        sections: vec![
+            Section::new("Results", vec![Block::Text(summary)]),
+            Section::new(
+                "Model-vs-model curve metrics",
+                vec![Block::Table(metrics), Block::Text(metrics_note)],
+            ),
+            Section::new("Sensitivity to the number of modes (Fig. 7)", vec![Block::Table(study.table)]),
+            Section::new(
+                "Exact added mass in the time domain (beyond the paper)",
+                vec![
+                    Block::Text(added_mass.summary()),
+                    Block::Table(added_mass.table()),
+                    Block::Text(TABLE_NOTE.into()),
+                ],
+            ),
+            Section::new("LS-DYNA/USA curves (validation)", vec![Block::Table(slot_table)]),
+        ],
+        figures,
+        notes: vec!["Taylor's 1D rigid plate for a deformable plate is read as a rigid plate on the spring K = ms·ω11² of the in-air fundamental mode, with no added mass (Df = 0).".into()],
+        untestable: vec![Untestable::new(
+            "Sec. 3.2",
+            "The peak deflection from LS-DYNA/USA (DAA1) evaluated at the center of the steel plate shows 4% discrepancy with respect to the analytical (DAA1) peak value",
+            "needs the LS-DYNA/USA curve of Fig. 4(a) (awaiting digitization); our analytical peak is in the Results section",
+        )],
+        ..CaseOutput::default()
+    })
+}
+
+/// The case's runs: DAA1 by NSFD and by the exact integrator, Taylor 1D and 2D.
+struct StepRuns {
+    /// K11 \[N/m³\]: Taylor 1D's spring.
+    k11: f64,
+    daa1: History,
+    exact: History,
+    taylor1d: History,
+    taylor2d: History,
+}
+
+impl StepRuns {
+    fn run(plate: &Plate) -> Result<StepRuns, HarnessError> {
+        let (wave, water) = (paper::steel_step_wave(), Fluid::SEA_WATER);
+        let daa1_sys = ModalSystem::plate(water, wave, plate, MODES, AddedMassModel::Greenspon);
+        let daa1 = run_scheme(&daa1_sys, Scheme::Nsfd)?;
+        let exact = run_scheme(&daa1_sys, Scheme::Exact)?;
+        let k11 = plate.modal_stiffness_n_per_m3(Mode { m: 1, n: 1 });
+        let taylor1d = run_scheme(
+            &ModalSystem::taylor_rigid(water, wave, plate.areal_mass_kg_per_m2(), k11),
+            Scheme::Exact,
+        )?;
+        let taylor2d = run_scheme(
+            &ModalSystem::taylor_plate(water, wave, plate, MODES),
+            Scheme::Exact,
+        )?;
+        Ok(StepRuns {
+            k11,
+            daa1,
+            exact,
+            taylor1d,
+            taylor2d,
+        })
+    }
+}
+
+/// NSFD against the exact integrator, and Taylor 1D and 2D parting from DAA1 at the stated
+/// times.
+fn early_time_checks(
+    prose: &Prose,
+    r: &StepRuns,
+    checks: &mut CheckList,
+) -> Result<(), HarnessError> {
+    let t1d = prose.get("steel_taylor1d_agreement_time")?;
+    let t2d = prose.get("steel_taylor2d_agreement_time")?;
+    let (daa1, exact, taylor1d, taylor2d) = (&r.daa1, &r.exact, &r.taylor1d, &r.taylor2d);
+    let (w_nsfd, _) = daa1.peak_deflection();
+    let (w_exact, _) = exact.peak_deflection();
     checks.add(
         Kind::Verification,
         "nsfd_vs_exact",
@@ -291,13 +409,13 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             ..Check::default()
         },
     );
-    let daa1_w = history_curve(&daa1, |s| s.w_m);
+    let daa1_w = history_curve(daa1, |s| s.w_m);
     parting_check(
-        &mut checks,
+        checks,
         "prose/taylor1d_parting",
         "Taylor 1D deflection parts from DAA1",
         &daa1_w,
-        &history_curve(&taylor1d, |s| s.w_m),
+        &history_curve(taylor1d, |s| s.w_m),
         &t1d,
         1e-3,
         |_| Expected::Pass,
@@ -307,11 +425,11 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         )),
     );
     parting_check(
-        &mut checks,
+        checks,
         "prose/taylor2d_parting",
         "Taylor 2D deflection parts from DAA1",
         &daa1_w,
-        &history_curve(&taylor2d, |s| s.w_m),
+        &history_curve(taylor2d, |s| s.w_m),
         &t2d,
         1e-3,
         |_| Expected::Pass,
@@ -320,9 +438,12 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             "(... and 0.1 ms for 2D) ... Obviously, 2D theory improves the result in the early-time (up to 0.1 ms)",
         )),
     );
+    Ok(())
+}
 
-    // Sensitivity to the number of modes (Fig. 7).
-    let study = mode_study(&plate, p0)?;
+/// Sensitivity to the number of modes (Fig. 7): Sec. 4.3's three claims; returns the study.
+fn mode_checks(plate: &Plate, p0: f64, checks: &mut CheckList) -> Result<ModeStudy, HarnessError> {
+    let study = mode_study(plate, p0)?;
     let runs = &study.runs;
     let ps0 = |k: usize| (runs[k].1.samples[0].p_scattered_pa / p0 - 1.0).abs();
     checks.add(Kind::Reproduction, "claim/modes_peak", Check {
@@ -367,77 +488,5 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         )),
         ..Check::default()
     });
-
-    // Beyond the paper: the four added-mass models in the time domain.
-    let added_mass = added_mass_study(water, wave, &plate, MODES, DURATION_S)?;
-    added_mass.checks(&mut checks, NAME);
-
-    let (mut figures, slots) = figures(&daa1, &taylor1d, &taylor2d, runs, p0);
-    figures.push(Figure::new(
-        "exact_added_mass_steel_step.svg",
-        "Steel plate, 2.5 MPa step, 36 modes: the four added-mass models (exact integrator, Δt = 1 µs)",
-        added_mass.panels("steel step", p0),
-        2,
-    ));
-    let slot_table = figure_slot_checks(store, &slots, &mut checks)?;
-    let summary = format!(
-        "Peak central deflection {} mm at {} ms (NSFD, Δt = 0.1 µs; exact: {} mm at {} ms); w_max/h = {}. \
-         Taylor 1D uses K = ms·ω11² = {} N/m³ (in-air fundamental).\n",
-        sig(w_nsfd * 1e3, 5),
-        sig(t_nsfd * 1e3, 4),
-        sig(w_exact * 1e3, 5),
-        sig(t_exact * 1e3, 4),
-        sig(w_nsfd / plate.thickness_m(), 4),
-        sig(k11, 5)
-    );
-    let (metrics, metrics_note) = metrics_table(&[
-        (
-            "deflection: exact → NSFD (Δt = 0.1 µs)",
-            &history_curve(&exact, |s| s.w_m),
-            &daa1_w,
-        ),
-        (
-            "deflection: DAA1 → Taylor 1D rigid",
-            &daa1_w,
-            &history_curve(&taylor1d, |s| s.w_m),
-        ),
-        (
-            "deflection: DAA1 → Taylor 2D",
-            &daa1_w,
-            &history_curve(&taylor2d, |s| s.w_m),
-        ),
-    ]);
-    Ok(CaseOutput {
-        name: NAME.into(),
-        title: TITLE.into(),
-        reproduces: "Fig. 4: DAA1 (Eqs. (25a)–(25d), 36 modes, Greenspon) against Taylor 1D and 2D for the steel plate under a 2.5 MPa step; \
-                     Fig. 7: the effect of the number of modes on the central deflection and on the scattered pressure."
-            .into(),
-        checks: checks.records,
-        sections: vec![
-            Section::new("Results", vec![Block::Text(summary)]),
-            Section::new(
-                "Model-vs-model curve metrics",
-                vec![Block::Table(metrics), Block::Text(metrics_note)],
-            ),
-            Section::new("Sensitivity to the number of modes (Fig. 7)", vec![Block::Table(study.table)]),
-            Section::new(
-                "Exact added mass in the time domain (beyond the paper)",
-                vec![
-                    Block::Text(added_mass.summary()),
-                    Block::Table(added_mass.table()),
-                    Block::Text(TABLE_NOTE.into()),
-                ],
-            ),
-            Section::new("LS-DYNA/USA curves (validation)", vec![Block::Table(slot_table)]),
-        ],
-        figures,
-        notes: vec!["Taylor's 1D rigid plate for a deformable plate is read as a rigid plate on the spring K = ms·ω11² of the in-air fundamental mode, with no added mass (Df = 0).".into()],
-        untestable: vec![Untestable::new(
-            "Sec. 3.2",
-            "The peak deflection from LS-DYNA/USA (DAA1) evaluated at the center of the steel plate shows 4% discrepancy with respect to the analytical (DAA1) peak value",
-            "needs the LS-DYNA/USA curve of Fig. 4(a) (awaiting digitization); our analytical peak is in the Results section",
-        )],
-        ..CaseOutput::default()
-    })
+    Ok(study)
 }
