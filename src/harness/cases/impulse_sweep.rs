@@ -51,11 +51,7 @@ pub fn read_inputs(store: &ReferenceStore) -> Result<(), HarnessError> {
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let plate = Paper::load(store)?.cfrp_plate(paper::THICK_SIDE_M, CfrpStacking::default());
-    let tau_s = paper::cfrp_exponential_wave().decay_time_s();
-    let water = Fluid::SEA_WATER;
-    let h = plate.thickness_m();
     let mut checks = CheckList::new(NAME);
-    let (mut w_d, mut w_t, mut u_d, mut u_t) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut table = Table::new(&[
         "P0 [MPa]",
         "I0 [N·s/m²]",
@@ -64,67 +60,126 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         "U_max DAA1 [J]",
         "U_max two-step [J]",
     ]);
-    let (mut worst_w, mut worst_u, mut max_ratio) = (0.0f64, 0.0f64, 0.0f64);
+    let mut points = Vec::new();
     for p in PRESSURES_MPA {
-        let wave = IncidentWave::Exponential {
-            peak_pressure_pa: p * 1e6,
-            decay_time_s: tau_s,
-        };
-        let sys = ModalSystem::plate(water, wave, &plate, 6, AddedMassModel::PAPER_IMPROVED);
-        let daa1_solver = solver(Scheme::Nsfd, paper::TIME_STEP_S, 1e-3);
-        let hist = simulate(&sys, &daa1_solver, &[])?;
-        // Appendix C's two-step approach with Greenspon's added mass, as printed there.
-        let ts = two_step(&water, &wave, &plate, 6, AddedMassModel::Greenspon, 20_000)
-            .expect("an exponential wave");
-        // The same loads through `solver.approach`, as simulate answers them.
-        two_step_path::checks(
-            &mut checks,
-            "fig9",
-            &water,
-            &plate,
-            &two_step_path::Load {
-                id: format!("p0_{p}_mpa"),
-                label: format!("P0 = {p} MPa"),
-                wave,
-                closed_form: &ts,
-                daa1_peak_m: hist.peak_deflection().0,
-            },
-            &daa1_solver,
-            paper::TIME_STEP_S,
-        )?;
-        let i0 = p * 1e6 * tau_s;
-        let (wd, wt) = (hist.peak_deflection().0 / h, ts.peak_deflection_m / h);
-        let (ud, ut) = (hist.peak_strain_energy, ts.peak_strain_energy_j);
-        worst_w = worst_w.max(wt / wd);
-        worst_u = worst_u.max(ut / ud);
-        max_ratio = max_ratio.max(wd);
-        w_d.push((p, wd));
-        w_t.push((p, wt));
-        u_d.push((i0, ud));
-        u_t.push((i0, ut));
+        let q = sweep_point(&plate, p, &mut checks)?;
         table.row(vec![
             p.to_string(),
-            sig(i0, 4),
-            sig(wd, 4),
-            sig(wt, 4),
-            sig(ud, 4),
-            sig(ut, 4),
+            sig(q.i0, 4),
+            sig(q.wd, 4),
+            sig(q.wt, 4),
+            sig(q.ud, 4),
+            sig(q.ut, 4),
         ]);
+        points.push(q);
     }
     let slots = paired(
         &SLOTS,
         vec![
             Curve::new(
-                w_d.iter().map(|q| q.0 * 1e6).collect(),
-                w_d.iter().map(|q| q.1).collect(),
+                points.iter().map(|q| q.p_mpa * 1e6).collect(),
+                points.iter().map(|q| q.wd).collect(),
             ),
             Curve::new(
-                u_d.iter().map(|q| q.0).collect(),
-                u_d.iter().map(|q| q.1).collect(),
+                points.iter().map(|q| q.i0).collect(),
+                points.iter().map(|q| q.ud).collect(),
             ),
         ],
     );
     let slot_table = figure_point_checks(store, &slots, &mut checks)?;
+    claim_checks(&points, &mut checks);
+    let panels = panels(&points);
+    Ok(CaseOutput {
+        name: NAME.into(),
+        title: TITLE.into(),
+        reproduces: "Fig. 9: peak central deflection and peak strain energy of the thick CFRP plate against the peak pressure / applied impulse, DAA1 against the two-step approach.".into(),
+        checks: checks.records,
+        sections: vec![
+            Section::new("Sweep", vec![Block::Table(table)]),
+            Section::new("LS-DYNA/USA points (validation)", vec![Block::Table(slot_table)]),
+        ],
+        figures: vec![Figure::new(
+            "fig9_impulse_sweep.svg",
+            "Fig. 9 — thick CFRP plate, τ = 1.3 ms; LS-DYNA/USA points await digitization",
+            panels,
+            2,
+        )],
+        notes: vec!["Strain energy U = Σ ½·Kmn·Wmn²·ab/4 from the condensed FSDT stiffness (no rotatory inertia), sampled at the output steps.".into()],
+        untestable: vec![Untestable::new(
+            "Sec. 5.2.1",
+            "the analytical results with DAA1 approach correlate quite well with the LS-DYNA/USA (DAA1) results ... Relative discrepancy is found to be within ±10% only",
+            "needs the LS-DYNA/USA points of Fig. 9 (awaiting digitization)",
+        )],
+        ..CaseOutput::default()
+    })
+}
+
+/// One pressure of the sweep: P0 \[MPa\], I0 = P0·τ \[N·s/m²\], w_max/h and the peak strain
+/// energy \[J\] by DAA1 (d) and by the two-step approach (t).
+struct ImpulsePoint {
+    p_mpa: f64,
+    i0: f64,
+    wd: f64,
+    wt: f64,
+    ud: f64,
+    ut: f64,
+}
+
+/// DAA1 (improved added mass) and Appendix C's two-step (Greenspon) at P0 = `p` MPa, with the
+/// two-step's path through `solver.approach` checked.
+fn sweep_point(
+    plate: &crate::model::plate::Plate,
+    p: f64,
+    checks: &mut CheckList,
+) -> Result<ImpulsePoint, HarnessError> {
+    let tau_s = paper::cfrp_exponential_wave().decay_time_s();
+    let water = Fluid::SEA_WATER;
+    let h = plate.thickness_m();
+    let wave = IncidentWave::Exponential {
+        peak_pressure_pa: p * 1e6,
+        decay_time_s: tau_s,
+    };
+    let sys = ModalSystem::plate(water, wave, plate, 6, AddedMassModel::PAPER_IMPROVED);
+    let daa1_solver = solver(Scheme::Nsfd, paper::TIME_STEP_S, 1e-3);
+    let hist = simulate(&sys, &daa1_solver, &[])?;
+    // Appendix C's two-step approach with Greenspon's added mass, as printed there.
+    let ts = two_step(&water, &wave, plate, 6, AddedMassModel::Greenspon, 20_000)
+        .expect("an exponential wave");
+    // The same loads through `solver.approach`, as simulate answers them.
+    two_step_path::checks(
+        checks,
+        "fig9",
+        &water,
+        plate,
+        &two_step_path::Load {
+            id: format!("p0_{p}_mpa"),
+            label: format!("P0 = {p} MPa"),
+            wave,
+            closed_form: &ts,
+            daa1_peak_m: hist.peak_deflection().0,
+        },
+        &daa1_solver,
+        paper::TIME_STEP_S,
+    )?;
+    let i0 = p * 1e6 * tau_s;
+    let (wd, wt) = (hist.peak_deflection().0 / h, ts.peak_deflection_m / h);
+    let (ud, ut) = (hist.peak_strain_energy, ts.peak_strain_energy_j);
+    Ok(ImpulsePoint {
+        p_mpa: p,
+        i0,
+        wd,
+        wt,
+        ud,
+        ut,
+    })
+}
+
+/// Sec. 5.2.1's claims over the sweep: the two-step below DAA1 in deflection and strain energy,
+/// and the peak below half the thickness.
+fn claim_checks(points: &[ImpulsePoint], checks: &mut CheckList) {
+    let worst_w = points.iter().fold(0.0f64, |m, q| m.max(q.wt / q.wd));
+    let worst_u = points.iter().fold(0.0f64, |m, q| m.max(q.ut / q.ud));
+    let max_ratio = points.iter().fold(0.0f64, |m, q| m.max(q.wd));
     let underestimate = "the results of analytical (two-step) approach underestimate in all cases";
     let one_sided = |name: &str, method: &str, computed: f64, reference: f64, claim: Claim| {
         Check::claim_at_most(
@@ -175,24 +230,24 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             )
         },
     );
-    let panels = vec![
+}
+
+/// Fig. 9's two panels.
+fn panels(points: &[ImpulsePoint]) -> Vec<Panel> {
+    let series = |label: &str, f: &dyn Fn(&ImpulsePoint) -> (f64, f64)| Series {
+        label: label.into(),
+        points: points.iter().map(f).collect(),
+        markers: true,
+        point_labels: Vec::new(),
+    };
+    vec![
         Panel {
             title: "Fig. 9(a) dimensionless peak deflection".into(),
             x_label: "P0 [MPa]".into(),
             y_label: "w_max/h [-]".into(),
             series: vec![
-                Series {
-                    label: "DAA1 without cavitation".into(),
-                    points: w_d,
-                    markers: true,
-                    point_labels: Vec::new(),
-                },
-                Series {
-                    label: "two-step (Appendix C)".into(),
-                    points: w_t,
-                    markers: true,
-                    point_labels: Vec::new(),
-                },
+                series("DAA1 without cavitation", &|q| (q.p_mpa, q.wd)),
+                series("two-step (Appendix C)", &|q| (q.p_mpa, q.wt)),
             ],
         },
         Panel {
@@ -200,42 +255,9 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             x_label: "I0 = P0·τ [N·s/m²]".into(),
             y_label: "U_max [J]".into(),
             series: vec![
-                Series {
-                    label: "DAA1 without cavitation".into(),
-                    points: u_d,
-                    markers: true,
-                    point_labels: Vec::new(),
-                },
-                Series {
-                    label: "two-step (Appendix C)".into(),
-                    points: u_t,
-                    markers: true,
-                    point_labels: Vec::new(),
-                },
+                series("DAA1 without cavitation", &|q| (q.i0, q.ud)),
+                series("two-step (Appendix C)", &|q| (q.i0, q.ut)),
             ],
         },
-    ];
-    Ok(CaseOutput {
-        name: NAME.into(),
-        title: TITLE.into(),
-        reproduces: "Fig. 9: peak central deflection and peak strain energy of the thick CFRP plate against the peak pressure / applied impulse, DAA1 against the two-step approach.".into(),
-        checks: checks.records,
-        sections: vec![
-            Section::new("Sweep", vec![Block::Table(table)]),
-            Section::new("LS-DYNA/USA points (validation)", vec![Block::Table(slot_table)]),
-        ],
-        figures: vec![Figure::new(
-            "fig9_impulse_sweep.svg",
-            "Fig. 9 — thick CFRP plate, τ = 1.3 ms; LS-DYNA/USA points await digitization",
-            panels,
-            2,
-        )],
-        notes: vec!["Strain energy U = Σ ½·Kmn·Wmn²·ab/4 from the condensed FSDT stiffness (no rotatory inertia), sampled at the output steps.".into()],
-        untestable: vec![Untestable::new(
-            "Sec. 5.2.1",
-            "the analytical results with DAA1 approach correlate quite well with the LS-DYNA/USA (DAA1) results ... Relative discrepancy is found to be within ±10% only",
-            "needs the LS-DYNA/USA points of Fig. 9 (awaiting digitization)",
-        )],
-        ..CaseOutput::default()
-    })
+    ]
 }
