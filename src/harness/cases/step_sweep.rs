@@ -57,27 +57,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     read_digitized_first(store, &SLOTS)?;
     let limit = Prose::load(store)?.get("validity_deflection_ratio")?;
     let paper = Paper::load(store)?;
-    let water = Fluid::SEA_WATER;
     let mut checks = CheckList::new(NAME);
-    let plates = [
-        SweptPlate {
-            label: "thin",
-            side_m: paper::THIN_SIDE_M,
-            pressures_pa: (1..=10).map(|k| k as f64 * 10e3).collect(),
-            unit: ("kPa", 1e3),
-            // Step rule π/(200 ω11) = 14 µs for the thin plate; 1 µs over 15 ms (first peak ≈ 6 ms).
-            time_step_s: 1e-6,
-            duration_s: 15e-3,
-        },
-        SweptPlate {
-            label: "thick",
-            side_m: paper::THICK_SIDE_M,
-            pressures_pa: (1..=12).map(|k| k as f64 * 2e6).collect(),
-            unit: ("MPa", 1e6),
-            time_step_s: 1e-7,
-            duration_s: 1e-3,
-        },
-    ];
     let mut panels = Vec::new();
     let mut table = Table::new(&[
         "Plate",
@@ -88,65 +68,16 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     ]);
     let mut slopes = Vec::new();
     let mut slots = Vec::new();
-    for p in &plates {
+    for p in &swept_plates() {
         let plate = paper.steel_plate(p.side_m);
         let h = plate.thickness_m();
-        let mut points = Vec::new();
-        let mut per_pa = Vec::new();
-        for &p0 in &p.pressures_pa {
-            let sys = ModalSystem::plate(
-                water,
-                IncidentWave::Step {
-                    peak_pressure_pa: p0,
-                },
-                &plate,
-                6,
-                AddedMassModel::PAPER_IMPROVED,
-            );
-            let hist = simulate(
-                &sys,
-                &solver(Scheme::Nsfd, p.time_step_s, p.duration_s),
-                &[],
-            )?;
-            let ratio = hist.peak_deflection().0 / h;
-            points.push((p0 / p.unit.1, ratio));
-            per_pa.push(ratio / p0);
-        }
+        let (points, per_pa) = sweep(&plate, p)?;
         slots.push((
             // SLOTS: the thin plate, then the thick one.
             SLOTS[usize::from(p.label != "thin")].clone(),
             Curve::new(p.pressures_pa.clone(), points.iter().map(|q| q.1).collect()),
         ));
-        let mean = per_pa.iter().sum::<f64>() / per_pa.len() as f64;
-        let spread = per_pa
-            .iter()
-            .map(|s| ((s - mean) / mean).abs())
-            .fold(0.0, f64::max);
-        // Rounding noise (~1e-15) is shown as 0 in the table.
-        let spread = if spread < 1e-12 { 0.0 } else { spread };
-        // Linearity: (w_max/h)/P0 at the lowest pressure (the reference) against the value of
-        // the sweep farthest from it (at the pressure `farthest_pa`).
-        let lowest = per_pa[0];
-        let (farthest_pa, farthest) = p
-            .pressures_pa
-            .iter()
-            .zip(&per_pa)
-            .map(|(&p0, &s)| (p0, s))
-            .max_by(|a, b| (a.1 - lowest).abs().total_cmp(&(b.1 - lowest).abs()))
-            .unwrap_or((f64::NAN, f64::NAN));
-        checks.add(Kind::Reproduction, format!("claim/linear_in_p0/{}", slug(p.label)), Check {
-            name: format!("{} plate: w_max/h linear in P0", p.label),
-            source: format!("Sec. 5.1: \"the analytical (DAA1) results are linearly proportional to the peak pressures\"; (w_max/h)/P0 at P0 = {} MPa, the farthest of the sweep from the value at its lowest P0 = {} MPa (the reference)", sig(farthest_pa / 1e6, 4), sig(p.pressures_pa[0] / 1e6, 4)),
-            computed: farthest,
-            reference: lowest,
-            unit: "1/Pa".into(),
-            tolerance: Tolerance::relative(1e-9, "exact proportionality up to rounding (the model is linear; this guards against a non-linear change such as a cavitation clamp)"),
-            claim: Some(Claim::new(
-                "Sec. 5.1",
-                &format!("the analytical (DAA1) results are linearly proportional to the peak pressures ({} plate)", p.label),
-            )),
-            ..Check::default()
-        });
+        let (mean, spread) = linearity_check(p, &per_pa, &mut checks);
         let p_half = limit.printed.value / mean;
         slopes.push(mean);
         table.row(vec![
@@ -156,30 +87,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
             format!("{} {}", sig(p_half / p.unit.1, 4), p.unit.0),
             sig(spread, 2),
         ]);
-        let x_end = p.pressures_pa[p.pressures_pa.len() - 1] / p.unit.1;
-        panels.push(Panel {
-            title: format!(
-                "Fig. 8 {} steel plate (a/h = {})",
-                p.label,
-                sig(p.side_m / h, 3)
-            ),
-            x_label: format!("P0 [{}]", p.unit.0),
-            y_label: "w_max/h [-]".into(),
-            series: vec![
-                Series {
-                    label: "DAA1 (improved added mass, 36 modes)".into(),
-                    points,
-                    markers: true,
-                    point_labels: Vec::new(),
-                },
-                Series {
-                    label: "w_max/h = 0.5 (stated validity limit)".into(),
-                    points: vec![(0.0, 0.5), (x_end, 0.5)],
-                    markers: false,
-                    point_labels: Vec::new(),
-                },
-            ],
-        });
+        panels.push(panel(p, h, points));
     }
     let slot_table = figure_point_checks(store, &slots, &mut checks)?;
     let stiffer = Claim::new(
@@ -219,4 +127,123 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         )],
         ..CaseOutput::default()
     })
+}
+
+/// Fig. 8's two plates and their sweeps.
+fn swept_plates() -> [SweptPlate; 2] {
+    [
+        SweptPlate {
+            label: "thin",
+            side_m: paper::THIN_SIDE_M,
+            pressures_pa: (1..=10).map(|k| k as f64 * 10e3).collect(),
+            unit: ("kPa", 1e3),
+            // Step rule π/(200 ω11) = 14 µs for the thin plate; 1 µs over 15 ms (first peak ≈ 6 ms).
+            time_step_s: 1e-6,
+            duration_s: 15e-3,
+        },
+        SweptPlate {
+            label: "thick",
+            side_m: paper::THICK_SIDE_M,
+            pressures_pa: (1..=12).map(|k| k as f64 * 2e6).collect(),
+            unit: ("MPa", 1e6),
+            time_step_s: 1e-7,
+            duration_s: 1e-3,
+        },
+    ]
+}
+
+/// The plate's peaks over its pressures: (P0 in the plate's unit, w_max/h) and (w_max/h)/P0
+/// \[1/Pa\].
+#[allow(clippy::type_complexity)]
+fn sweep(
+    plate: &crate::model::plate::Plate,
+    p: &SweptPlate,
+) -> Result<(Vec<(f64, f64)>, Vec<f64>), HarnessError> {
+    let (water, h) = (Fluid::SEA_WATER, plate.thickness_m());
+    let mut points = Vec::new();
+    let mut per_pa = Vec::new();
+    for &p0 in &p.pressures_pa {
+        let sys = ModalSystem::plate(
+            water,
+            IncidentWave::Step {
+                peak_pressure_pa: p0,
+            },
+            plate,
+            6,
+            AddedMassModel::PAPER_IMPROVED,
+        );
+        let hist = simulate(
+            &sys,
+            &solver(Scheme::Nsfd, p.time_step_s, p.duration_s),
+            &[],
+        )?;
+        let ratio = hist.peak_deflection().0 / h;
+        points.push((p0 / p.unit.1, ratio));
+        per_pa.push(ratio / p0);
+    }
+    Ok((points, per_pa))
+}
+
+/// Sec. 5.1's linearity in P0 as a check; returns the mean (w_max/h)/P0 \[1/Pa\] and its
+/// spread over the sweep.
+fn linearity_check(p: &SweptPlate, per_pa: &[f64], checks: &mut CheckList) -> (f64, f64) {
+    let mean = per_pa.iter().sum::<f64>() / per_pa.len() as f64;
+    let spread = per_pa
+        .iter()
+        .map(|s| ((s - mean) / mean).abs())
+        .fold(0.0, f64::max);
+    // Rounding noise (~1e-15) is shown as 0 in the table.
+    let spread = if spread < 1e-12 { 0.0 } else { spread };
+    // Linearity: (w_max/h)/P0 at the lowest pressure (the reference) against the value of
+    // the sweep farthest from it (at the pressure `farthest_pa`).
+    let lowest = per_pa[0];
+    let (farthest_pa, farthest) = p
+        .pressures_pa
+        .iter()
+        .zip(per_pa)
+        .map(|(&p0, &s)| (p0, s))
+        .max_by(|a, b| (a.1 - lowest).abs().total_cmp(&(b.1 - lowest).abs()))
+        .unwrap_or((f64::NAN, f64::NAN));
+    checks.add(Kind::Reproduction, format!("claim/linear_in_p0/{}", slug(p.label)), Check {
+        name: format!("{} plate: w_max/h linear in P0", p.label),
+        source: format!("Sec. 5.1: \"the analytical (DAA1) results are linearly proportional to the peak pressures\"; (w_max/h)/P0 at P0 = {} MPa, the farthest of the sweep from the value at its lowest P0 = {} MPa (the reference)", sig(farthest_pa / 1e6, 4), sig(p.pressures_pa[0] / 1e6, 4)),
+        computed: farthest,
+        reference: lowest,
+        unit: "1/Pa".into(),
+        tolerance: Tolerance::relative(1e-9, "exact proportionality up to rounding (the model is linear; this guards against a non-linear change such as a cavitation clamp)"),
+        claim: Some(Claim::new(
+            "Sec. 5.1",
+            &format!("the analytical (DAA1) results are linearly proportional to the peak pressures ({} plate)", p.label),
+        )),
+        ..Check::default()
+    });
+    (mean, spread)
+}
+
+/// The plate's panel of Fig. 8, with the stated limit w_max/h = 0.5.
+fn panel(p: &SweptPlate, h: f64, points: Vec<(f64, f64)>) -> Panel {
+    let x_end = p.pressures_pa[p.pressures_pa.len() - 1] / p.unit.1;
+    Panel {
+        title: format!(
+            "Fig. 8 {} steel plate (a/h = {})",
+            p.label,
+            sig(p.side_m / h, 3)
+        ),
+        x_label: format!("P0 [{}]", p.unit.0),
+        y_label: "w_max/h [-]".into(),
+        series: vec![
+            Series {
+                label: "DAA1 (improved added mass, 36 modes)".into(),
+                points,
+                markers: true,
+                point_labels: Vec::new(),
+            },
+            Series {
+                label: "w_max/h = 0.5 (stated validity limit)".into(),
+                points: vec![(0.0, 0.5), (x_end, 0.5)],
+                markers: false,
+                point_labels: Vec::new(),
+            },
+        ],
+    }
 }
