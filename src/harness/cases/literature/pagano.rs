@@ -99,6 +99,50 @@ impl Quantity {
     }
 }
 
+/// The plate of Pagano's case and its exact 3-D solution.
+struct PaganoPlate {
+    lamina: Lamina,
+    solid: OrthotropicSolid,
+    /// The plate file, for the error of a load without an exact solution.
+    plate_file: std::path::PathBuf,
+}
+
+/// The side \[m\] and the sine load's amplitude \[Pa\] (the normalization makes both 1).
+const SIDE_M: f64 = 1.0;
+const LOAD_PA: f64 = 1.0;
+
+impl PaganoPlate {
+    /// The square [0/90/90/0] plate at `a_over_h`.
+    fn stack(&self, a_over_h: f64) -> CrossPlyPlate {
+        let h = SIDE_M / a_over_h;
+        CrossPlyPlate {
+            length_x_m: SIDE_M,
+            length_y_m: SIDE_M,
+            solid: self.solid,
+            plies: [0.0, 90.0, 90.0, 0.0]
+                .map(|angle| (h / 4.0, angle))
+                .to_vec(),
+        }
+    }
+
+    /// The exact 3-D value of `quantity` at `a_over_h`, normalized as Pagano.
+    fn exact(&self, a_over_h: f64, quantity: &Quantity) -> Result<f64, HarnessError> {
+        let plate = self.stack(a_over_h);
+        let h = plate.thickness_m();
+        let response = plate
+            .sine_load(1, 1, LOAD_PA)
+            .map_err(|e| InputError::Malformed {
+                file: self.plate_file.clone(),
+                message: format!("no exact 3-D solution: {e}"),
+            })?;
+        let f = response.at(quantity.at.2 * h, quantity.ply);
+        Ok(quantity.of_3d(&f, a_over_h, self.lamina.e2_pa, h, LOAD_PA))
+    }
+}
+
+/// One FSDT − 3-D gap: (a/h, quantity, relative gap).
+type Gap = (f64, &'static str, f64);
+
 /// The exact solution against Pagano's printed values (second-hand), then the model's FSDT
 /// against the exact solution; returns the section.
 pub(super) fn pagano(
@@ -106,35 +150,65 @@ pub(super) fn pagano(
     checks: &mut CheckList,
 ) -> Result<Section, HarnessError> {
     let plate_file = "literature/pagano_cross_ply_sine_plate.csv";
-    let file = "literature/pagano_cross_ply_sine_values.csv";
     let (_, lamina, solid) = cross_ply_solid(store, plate_file, "0/90/90/0", "four equal plies")?;
     let e2_pa = lamina.e2_pa;
-    let (side, q) = (1.0, 1.0);
-    let stack = |a_over_h: f64| {
-        let h = side / a_over_h;
-        CrossPlyPlate {
-            length_x_m: side,
-            length_y_m: side,
-            solid,
-            plies: [0.0, 90.0, 90.0, 0.0]
-                .map(|angle| (h / 4.0, angle))
-                .to_vec(),
-        }
+    let plate = PaganoPlate {
+        lamina,
+        solid,
+        plate_file: store.root.join(plate_file),
     };
-    let exact = |a_over_h: f64, quantity: &Quantity| -> Result<f64, HarnessError> {
-        let plate = stack(a_over_h);
-        let h = plate.thickness_m();
-        let response = plate
-            .sine_load(1, 1, q)
-            .map_err(|e| InputError::Malformed {
-                file: store.root.join(plate_file),
-                message: format!("no exact 3-D solution: {e}"),
-            })?;
-        let f = response.at(quantity.at.2 * h, quantity.ply);
-        Ok(quantity.of_3d(&f, a_over_h, e2_pa, h, q))
+    let printed_at = printed_checks(store, &plate, checks)?;
+    let (table, gaps) = fsdt_table(&plate, &printed_at)?;
+    gap_order_checks(&gaps, checks);
+    let shear_gap_range = |from_a_over_h: f64| {
+        gaps.iter()
+            .filter(|(s, name, _)| {
+                *s >= from_a_over_h && (name.starts_with("tau_xz") || name.starts_with("tau_yz"))
+            })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), g| {
+                (lo.min(g.2), hi.max(g.2))
+            })
     };
+    let (shear_range, thin_shear_range) = (shear_gap_range(0.0), shear_gap_range(10.0));
+    Ok(Section::new(
+        "Pagano (1970): exact 3-D elasticity of a cross-ply plate under a sine load, and what FSDT's stresses cost",
+        vec![
+            Block::Text(format!(
+                "[0/90/90/0] with four equal plies, square, simply supported, q sin(πx/a) sin(πy/a) on the top face; E1/E2 = {}, E3/E2 = {}, G12/E2 = {}, G13/E2 = {}, G23/E2 = {}, ν12 = {}, ν13 = {}, ν23 = {}. Normalized as Pagano: σ̄ = σ/(q S²), τ̄xz,yz = τ/(q S), w̄ = 100 E2 w/(q h S⁴), S = a/h. The exact 3-D solution (src/verification/elasticity_3d.rs: Pagano's state space, solved by an impedance sweep) meets Pagano's printed values (second-hand, reference/literature/README.md) at every digit. Against it the model's FSDT (k = 5/6, one mode: the load is the (1,1) mode exactly) is low by a theory difference that falls as (h/a)²: the in-plane stresses and the deflection are within {} at a/h = 100 and {} to {} off at a/h = 2. FSDT's transverse shear stresses are recovered by equilibrium through the thickness (src/model/stress/field.rs), as the run's stress summary reports them: at the mid-plane they are {} to {} off the exact values at a/h = 2 to 100, and {} to {} from a/h = 10 on, the gap falling as (h/a)² like the others (checked).\n\n",
+                sig(plate.lamina.e1_pa / e2_pa, 3),
+                sig(plate.solid.e3_pa / e2_pa, 3),
+                sig(plate.lamina.g12_pa / e2_pa, 3),
+                sig(plate.lamina.g13_pa / e2_pa, 3),
+                sig(plate.lamina.g23_pa / e2_pa, 3),
+                sig(plate.lamina.nu12, 3),
+                sig(plate.solid.nu13, 3),
+                sig(plate.solid.nu23, 3),
+                percent(
+                    gap_range(&gaps, 100.0)
+                        .1
+                        .abs()
+                        .max(gap_range(&gaps, 100.0).0.abs())
+                ),
+                percent(gap_range(&gaps, 2.0).1),
+                percent(gap_range(&gaps, 2.0).0),
+                percent(shear_range.0),
+                percent(shear_range.1),
+                percent(thin_shear_range.0),
+                percent(thin_shear_range.1),
+            )),
+            Block::Table(table),
+        ],
+    ))
+}
 
-    // Pagano's printed values against the exact solution.
+/// Pagano's printed values against the exact solution; returns them by (a/h, quantity).
+#[allow(clippy::type_complexity)]
+fn printed_checks(
+    store: &ReferenceStore,
+    plate: &PaganoPlate,
+    checks: &mut CheckList,
+) -> Result<Vec<(f64, &'static str, PrintedValue)>, HarnessError> {
+    let file = "literature/pagano_cross_ply_sine_values.csv";
     let rows = store.table(file)?;
     let mut printed_at: Vec<(f64, &'static str, PrintedValue)> = Vec::new();
     for i in 0..rows.rows.len() {
@@ -154,7 +228,7 @@ pub(super) fn pagano(
                     ),
                 })?;
         let printed = rows.printed(i, "value")?;
-        let ours = exact(a_over_h, quantity)?;
+        let ours = plate.exact(a_over_h, quantity)?;
         printed_at.push((a_over_h, quantity.name, printed));
         checks.add(
             Kind::BeyondThePaper,
@@ -174,8 +248,15 @@ pub(super) fn pagano(
             },
         );
     }
+    Ok(printed_at)
+}
 
-    // The model's FSDT against the exact solution.
+/// The model's FSDT against the exact solution: the table and every gap.
+fn fsdt_table(
+    plate: &PaganoPlate,
+    printed_at: &[(f64, &'static str, PrintedValue)],
+) -> Result<(Table, Vec<Gap>), HarnessError> {
+    let (lamina, e2_pa, side, q) = (&plate.lamina, plate.lamina.e2_pa, SIDE_M, LOAD_PA);
     let mut table = Table::new(&[
         "a/h",
         "quantity",
@@ -184,14 +265,14 @@ pub(super) fn pagano(
         "FSDT, ours",
         "FSDT − 3-D",
     ]);
-    let mut gaps: Vec<(f64, &'static str, f64)> = Vec::new();
+    let mut gaps: Vec<Gap> = Vec::new();
     for a_over_h in A_OVER_H {
-        let fsdt = fsdt_sine_load(&lamina, side, a_over_h, q);
+        let fsdt = fsdt_sine_load(lamina, side, a_over_h, q);
         for quantity in QUANTITIES
             .iter()
             .filter(|q| !q.name.ends_with("bottom") && !q.name.ends_with("lower_quarter"))
         {
-            let three_d = exact(a_over_h, quantity)?;
+            let three_d = plate.exact(a_over_h, quantity)?;
             let model = fsdt.value(quantity, a_over_h, e2_pa, q);
             let gap = model / three_d - 1.0;
             gaps.push((a_over_h, quantity.name, gap));
@@ -209,7 +290,12 @@ pub(super) fn pagano(
             ]);
         }
     }
-    // The theory difference falls as (h/a)² in the thin limit.
+    Ok((table, gaps))
+}
+
+/// The theory difference falls as (h/a)² in the thin limit: the gap at a/h = 50 over that at
+/// a/h = 100, per quantity.
+fn gap_order_checks(gaps: &[Gap], checks: &mut CheckList) {
     for name in [
         "sigma_x_top",
         "sigma_y_upper_quarter",
@@ -245,45 +331,6 @@ pub(super) fn pagano(
             },
         );
     }
-    let shear_gap_range = |from_a_over_h: f64| {
-        gaps.iter()
-            .filter(|(s, name, _)| {
-                *s >= from_a_over_h && (name.starts_with("tau_xz") || name.starts_with("tau_yz"))
-            })
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), g| {
-                (lo.min(g.2), hi.max(g.2))
-            })
-    };
-    let (shear_range, thin_shear_range) = (shear_gap_range(0.0), shear_gap_range(10.0));
-    Ok(Section::new(
-        "Pagano (1970): exact 3-D elasticity of a cross-ply plate under a sine load, and what FSDT's stresses cost",
-        vec![
-            Block::Text(format!(
-                "[0/90/90/0] with four equal plies, square, simply supported, q sin(πx/a) sin(πy/a) on the top face; E1/E2 = {}, E3/E2 = {}, G12/E2 = {}, G13/E2 = {}, G23/E2 = {}, ν12 = {}, ν13 = {}, ν23 = {}. Normalized as Pagano: σ̄ = σ/(q S²), τ̄xz,yz = τ/(q S), w̄ = 100 E2 w/(q h S⁴), S = a/h. The exact 3-D solution (src/verification/elasticity_3d.rs: Pagano's state space, solved by an impedance sweep) meets Pagano's printed values (second-hand, reference/literature/README.md) at every digit. Against it the model's FSDT (k = 5/6, one mode: the load is the (1,1) mode exactly) is low by a theory difference that falls as (h/a)²: the in-plane stresses and the deflection are within {} at a/h = 100 and {} to {} off at a/h = 2. FSDT's transverse shear stresses are recovered by equilibrium through the thickness (src/model/stress/field.rs), as the run's stress summary reports them: at the mid-plane they are {} to {} off the exact values at a/h = 2 to 100, and {} to {} from a/h = 10 on, the gap falling as (h/a)² like the others (checked).\n\n",
-                sig(lamina.e1_pa / e2_pa, 3),
-                sig(solid.e3_pa / e2_pa, 3),
-                sig(lamina.g12_pa / e2_pa, 3),
-                sig(lamina.g13_pa / e2_pa, 3),
-                sig(lamina.g23_pa / e2_pa, 3),
-                sig(lamina.nu12, 3),
-                sig(solid.nu13, 3),
-                sig(solid.nu23, 3),
-                percent(
-                    gap_range(&gaps, 100.0)
-                        .1
-                        .abs()
-                        .max(gap_range(&gaps, 100.0).0.abs())
-                ),
-                percent(gap_range(&gaps, 2.0).1),
-                percent(gap_range(&gaps, 2.0).0),
-                percent(shear_range.0),
-                percent(shear_range.1),
-                percent(thin_shear_range.0),
-                percent(thin_shear_range.1),
-            )),
-            Block::Table(table),
-        ],
-    ))
 }
 
 /// The smallest and largest FSDT − 3-D gap at `a_over_h` over the in-plane stresses and the
