@@ -13,9 +13,6 @@ pub(super) fn reddy_chao(
 ) -> Result<Section, HarnessError> {
     let file = "literature/reddy_chao_cross_ply_frequencies.csv";
     let plate_file = "literature/reddy_chao_cross_ply_plate.csv";
-    let rows = store.table(file)?;
-    let side_m = 1.0;
-    let omega_bar = cross_ply_omega_bar;
     let mut table = Table::new(&[
         "a/h",
         "ω̄ transcribed",
@@ -26,49 +23,8 @@ pub(super) fn reddy_chao(
         "ω̄ rotary inertia, k = π²/12",
         "gap",
     ]);
-    struct Row {
-        a_over_h: f64,
-        printed: PrintedValue,
-        ours: f64,
-        paper: f64,
-        /// With rotary inertia and NAFEMS FV52's k = π²/12: does the shear factor explain the gap?
-        other_shear_factor: f64,
-    }
-    let rows: Vec<Row> = (0..rows.rows.len())
-        .map(|i| {
-            let a_over_h =
-                rows.number_where(i, "a_over_h", positive, "a side-to-thickness ratio > 0")?;
-            Ok(Row {
-                a_over_h,
-                printed: rows.printed(i, "omega_bar")?,
-                ours: omega_bar(&cross_ply_plate(
-                    store,
-                    plate_file,
-                    side_m,
-                    a_over_h,
-                    true,
-                    PAPER_SHEAR_CORRECTION,
-                )?),
-                paper: omega_bar(&cross_ply_plate(
-                    store,
-                    plate_file,
-                    side_m,
-                    a_over_h,
-                    false,
-                    PAPER_SHEAR_CORRECTION,
-                )?),
-                other_shear_factor: omega_bar(&cross_ply_plate(
-                    store,
-                    plate_file,
-                    side_m,
-                    a_over_h,
-                    true,
-                    PI * PI / 12.0,
-                )?),
-            })
-        })
-        .collect::<Result<_, HarnessError>>()?;
-    let gap = |r: &Row| (r.ours - r.printed.value) / r.printed.value;
+    let rows = read_rows(store, file, plate_file)?;
+    let gap = |r: &ReddyChaoRow| (r.ours - r.printed.value) / r.printed.value;
     let (Some(thick), Some(thin)) = (
         rows.iter().min_by(|x, y| x.a_over_h.total_cmp(&y.a_over_h)),
         rows.iter().max_by(|x, y| x.a_over_h.total_cmp(&y.a_over_h)),
@@ -79,31 +35,7 @@ pub(super) fn reddy_chao(
         }
         .into());
     };
-    // The a/h both tables print, and how far the transcription is above Whitney & Pagano's
-    // exact FSDT of the same stack.
-    let shared: Vec<String> = rows
-        .iter()
-        .filter_map(|r| {
-            exact_fsdt
-                .iter()
-                .find(|(a_over_h, _)| *a_over_h == r.a_over_h)
-                .map(|(_, exact)| {
-                    format!(
-                        "{} at a/h = {}",
-                        percent((r.printed.value - exact.value) / exact.value),
-                        r.a_over_h
-                    )
-                })
-        })
-        .collect();
-    let against_exact = if shared.is_empty() {
-        String::new()
-    } else {
-        format!(
-            "; at the a/h Whitney & Pagano (1970) also print for this stack, the transcription is above their exact FSDT values by {}, which the model meets to their printed digits",
-            shared.join(" and ")
-        )
-    };
+    let against_exact = against_exact(&rows, exact_fsdt);
     let trend = format!(
         "{} at a/h = {} and {} at a/h = {}",
         percent(-gap(thick)),
@@ -166,4 +98,90 @@ pub(super) fn reddy_chao(
             )),
         ],
     ))
+}
+
+/// One a/h of the table: the transcribed ω̄, ours with rotatory inertia, the paper's theory
+/// (without it), and ours with NAFEMS FV52's shear factor.
+struct ReddyChaoRow {
+    a_over_h: f64,
+    printed: PrintedValue,
+    ours: f64,
+    paper: f64,
+    /// With rotary inertia and NAFEMS FV52's k = π²/12: does the shear factor explain the gap?
+    other_shear_factor: f64,
+}
+
+/// The rows of the transcription, each with our three values.
+fn read_rows(
+    store: &ReferenceStore,
+    file: &str,
+    plate_file: &str,
+) -> Result<Vec<ReddyChaoRow>, HarnessError> {
+    let rows = store.table(file)?;
+    let side_m = 1.0;
+    let omega_bar = cross_ply_omega_bar;
+    (0..rows.rows.len())
+        .map(|i| {
+            let a_over_h =
+                rows.number_where(i, "a_over_h", positive, "a side-to-thickness ratio > 0")?;
+            Ok(ReddyChaoRow {
+                a_over_h,
+                printed: rows.printed(i, "omega_bar")?,
+                ours: omega_bar(&cross_ply_plate(
+                    store,
+                    plate_file,
+                    side_m,
+                    a_over_h,
+                    true,
+                    PAPER_SHEAR_CORRECTION,
+                )?),
+                paper: omega_bar(&cross_ply_plate(
+                    store,
+                    plate_file,
+                    side_m,
+                    a_over_h,
+                    false,
+                    PAPER_SHEAR_CORRECTION,
+                )?),
+                other_shear_factor: omega_bar(&cross_ply_plate(
+                    store,
+                    plate_file,
+                    side_m,
+                    a_over_h,
+                    true,
+                    PI * PI / 12.0,
+                )?),
+            })
+        })
+        .collect::<Result<_, HarnessError>>()
+}
+
+/// The a/h both tables print, and how far the transcription is above Whitney & Pagano's exact
+/// FSDT of the same stack (empty when none is shared).
+fn against_exact(rows: &[ReddyChaoRow], exact_fsdt: &[(f64, PrintedValue)]) -> String {
+    // The a/h both tables print, and how far the transcription is above Whitney & Pagano's
+    // exact FSDT of the same stack.
+    let shared: Vec<String> = rows
+        .iter()
+        .filter_map(|r| {
+            exact_fsdt
+                .iter()
+                .find(|(a_over_h, _)| *a_over_h == r.a_over_h)
+                .map(|(_, exact)| {
+                    format!(
+                        "{} at a/h = {}",
+                        percent((r.printed.value - exact.value) / exact.value),
+                        r.a_over_h
+                    )
+                })
+        })
+        .collect();
+    if shared.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "; at the a/h Whitney & Pagano (1970) also print for this stack, the transcription is above their exact FSDT values by {}, which the model meets to their printed digits",
+            shared.join(" and ")
+        )
+    }
 }
