@@ -23,117 +23,78 @@ pub struct Range {
     pub reason: &'static str,
 }
 
-pub const LENGTH_M: Range = Range {
-    lo: 1e-4,
-    hi: 1e3,
-    unit: "m",
-    reason: "from a 0.1 mm coupon to a 1 km structure",
-};
-pub const THICKNESS_M: Range = Range {
-    lo: 1e-7,
-    hi: 10.0,
-    unit: "m",
-    reason: "from a 0.1 µm film to a 10 m slab",
-};
-pub const SOLID_DENSITY_KG_PER_M3: Range = Range {
-    lo: 1.0,
-    hi: 1e5,
-    unit: "kg/m³",
-    reason: "from aerogel to beyond the densest metals",
-};
-pub const MODULUS_PA: Range = Range {
-    lo: 1e3,
-    hi: 1e13,
-    unit: "Pa",
-    reason: "from soft foam to beyond diamond",
-};
-pub const FLUID_DENSITY_KG_PER_M3: Range = Range {
-    lo: 1.0,
-    hi: 1e5,
-    unit: "kg/m³",
-    reason: "any liquid",
-};
-pub const SOUND_SPEED_M_PER_S: Range = Range {
-    lo: 1.0,
-    hi: 1e5,
-    unit: "m/s",
-    reason: "any liquid",
-};
-pub const PRESSURE_PA: Range = Range {
-    lo: 1e-6,
-    hi: 1e12,
-    unit: "Pa",
-    reason: "up to fifty times an explosive's detonation pressure",
-};
-pub const YIELD_STRESS_PA: Range = Range {
-    lo: 1e5,
-    hi: 1e11,
-    unit: "Pa",
-    reason: "from soft polymers to the strongest fibres",
-};
-pub const DECAY_TIME_S: Range = Range {
-    lo: 1e-12,
-    hi: 1e3,
-    unit: "s",
-    reason: "from a picosecond to a quarter of an hour",
-};
-pub const CHARGE_MASS_KG: Range = Range {
-    lo: 1e-6,
-    hi: 1e9,
-    unit: "kg",
-    reason: "from a milligram to a megaton of TNT",
-};
-pub const STANDOFF_M: Range = Range {
-    lo: 1e-3,
-    hi: 1e6,
-    unit: "m",
-    reason: "from contact to 1000 km",
-};
-pub const AREAL_MASS_KG_PER_M2: Range = Range {
-    lo: 1e-6,
-    hi: 1e7,
-    unit: "kg/m²",
-    reason: "from a foil to a 1 km steel slab",
-};
-pub const AREAL_STIFFNESS_N_PER_M3: Range = Range {
-    lo: 0.0,
-    hi: 1e20,
-    unit: "N/m³",
-    reason: "from no spring to a rigid support",
-};
-pub const ADDED_MASS_KG_PER_M2: Range = Range {
-    lo: 1e-9,
-    hi: 1e9,
-    unit: "kg/m²",
-    reason: "a water column of nanometres to a million kilometres",
-};
+impl Range {
+    /// The range [lo, hi] in `unit`, for `reason`.
+    pub const fn new(lo: f64, hi: f64, unit: &'static str, reason: &'static str) -> Range {
+        Range {
+            lo,
+            hi,
+            unit,
+            reason,
+        }
+    }
+}
+
+pub const LENGTH_M: Range = Range::new(1e-4, 1e3, "m", "from a 0.1 mm coupon to a 1 km structure");
+pub const THICKNESS_M: Range = Range::new(1e-7, 10.0, "m", "from a 0.1 µm film to a 10 m slab");
+pub const SOLID_DENSITY_KG_PER_M3: Range = Range::new(
+    1.0,
+    1e5,
+    "kg/m³",
+    "from aerogel to beyond the densest metals",
+);
+pub const MODULUS_PA: Range = Range::new(1e3, 1e13, "Pa", "from soft foam to beyond diamond");
+pub const FLUID_DENSITY_KG_PER_M3: Range = Range::new(1.0, 1e5, "kg/m³", "any liquid");
+pub const SOUND_SPEED_M_PER_S: Range = Range::new(1.0, 1e5, "m/s", "any liquid");
+pub const PRESSURE_PA: Range = Range::new(
+    1e-6,
+    1e12,
+    "Pa",
+    "up to fifty times an explosive's detonation pressure",
+);
+pub const YIELD_STRESS_PA: Range = Range::new(
+    1e5,
+    1e11,
+    "Pa",
+    "from soft polymers to the strongest fibres",
+);
+pub const DECAY_TIME_S: Range =
+    Range::new(1e-12, 1e3, "s", "from a picosecond to a quarter of an hour");
+pub const CHARGE_MASS_KG: Range =
+    Range::new(1e-6, 1e9, "kg", "from a milligram to a megaton of TNT");
+pub const STANDOFF_M: Range = Range::new(1e-3, 1e6, "m", "from contact to 1000 km");
+pub const AREAL_MASS_KG_PER_M2: Range =
+    Range::new(1e-6, 1e7, "kg/m²", "from a foil to a 1 km steel slab");
+pub const AREAL_STIFFNESS_N_PER_M3: Range =
+    Range::new(0.0, 1e20, "N/m³", "from no spring to a rigid support");
+pub const ADDED_MASS_KG_PER_M2: Range = Range::new(
+    1e-9,
+    1e9,
+    "kg/m²",
+    "a water column of nanometres to a million kilometres",
+);
 /// `structure.damping_ratio`: a modal viscous damping ratio, below critical (1).
-pub const DAMPING_RATIO: Range = Range {
-    lo: 0.0,
-    hi: 0.99,
-    unit: "(a fraction of critical damping)",
-    reason: "0 is the paper's undamped plate; welded steel and composite panels lie near 0.005-0.05, and 1 is critical",
-};
-pub const TIME_STEP_S: Range = Range {
-    lo: 1e-15,
-    hi: 1e3,
-    unit: "s",
-    reason: "from a femtosecond to a quarter of an hour",
-};
+pub const DAMPING_RATIO: Range = Range::new(
+    0.0,
+    0.99,
+    "(a fraction of critical damping)",
+    "0 is the paper's undamped plate; welded steel and composite panels lie near 0.005-0.05, and 1 is critical",
+);
+pub const TIME_STEP_S: Range = Range::new(
+    1e-15,
+    1e3,
+    "s",
+    "from a femtosecond to a quarter of an hour",
+);
 /// `solver.tolerance`: the relative error in the peak deflection an NSFD or RK4 run may carry
 /// ([`crate::simulate::accuracy`]).
-pub const TOLERANCE: Range = Range {
-    lo: 1e-9,
-    hi: 0.5,
-    unit: "(a fraction of the peak)",
-    reason: "below 1e-9 the estimate meets the rounding of the runs it compares; above 0.5 the peak would not be an answer",
-};
-pub const DURATION_S: Range = Range {
-    lo: 1e-15,
-    hi: 1e6,
-    unit: "s",
-    reason: "up to eleven days",
-};
+pub const TOLERANCE: Range = Range::new(
+    1e-9,
+    0.5,
+    "(a fraction of the peak)",
+    "below 1e-9 the estimate meets the rounding of the runs it compares; above 0.5 the peak would not be an answer",
+);
+pub const DURATION_S: Range = Range::new(1e-15, 1e6, "s", "up to eleven days");
 /// A plate side \[m\] above which a scenario warns: inside [`LENGTH_M`], but longer than any
 /// panel between stiffeners this plate model describes (a hull's longest plates are a few
 /// metres), and the size a length typed in millimetres takes.
