@@ -2,7 +2,7 @@
 //! tolerance its wording implies and the sentence it comes from.
 
 use super::claims::Claim;
-use super::compare::Tolerance;
+use super::compare::{Check, Tolerance};
 use crate::error::InputError;
 use crate::harness::HarnessError;
 use crate::reference::{PrintedValue, ReferenceStore};
@@ -41,6 +41,21 @@ impl ProseValue {
                     self.printed.value, self.unit
                 ),
             ),
+        }
+    }
+
+    /// The check of a computed value against this stated one: the value in SI units (`to_si`
+    /// per unit of the file), its source, and its tolerance by the wording
+    /// ([`ProseValue::tolerance`]); a case adds its claim or expected outcome.
+    pub fn check(&self, name: impl Into<String>, computed: f64, unit: &str, to_si: f64) -> Check {
+        Check {
+            name: name.into(),
+            source: self.source(),
+            computed,
+            reference: self.si(to_si),
+            unit: unit.into(),
+            tolerance: self.tolerance(to_si),
+            ..Check::default()
         }
     }
 

@@ -234,12 +234,6 @@ fn prose_checks(
             Kind::Reproduction,
             format!("prose/tau_over_t0/psi_{psi}"),
             Check {
-                name: format!("tau/T0 at psi = {psi}"),
-                source: stated.source(),
-                computed: tau_at(psi) / t0,
-                reference: stated.printed.value,
-                unit: "1".into(),
-                tolerance: stated.tolerance(1.0),
                 expected: Expected::KnownDiscrepancy {
                     cause: bound_cause.clone(),
                     band: crate::harness::compare::Band::relative(
@@ -248,7 +242,7 @@ fn prose_checks(
                         "a box edge of Fig. 10 stated as a rounded τ/T0: ours from its ψ and the paper's own T0 lie above the stated one by the 3–6 % of such a reading (3.0 and 6.0 % measured); beyond 10 %, or below it, the pair is not this cause",
                     ),
                 },
-                ..Check::default()
+                ..stated.check(format!("tau/T0 at psi = {psi}"), tau_at(psi) / t0, "1", 1.0)
             },
         );
     }

@@ -348,32 +348,20 @@ fn prose_checks(
     let ms = paper::RIGID_PLATE_AREAL_MASS_KG_PER_M2;
     let t_cut = nsfd_cav.first_cavitation_s.unwrap_or(f64::NAN);
     checks.add(Kind::Reproduction, "prose/cavitation_cutoff_time", Check {
-        name: "DAA1 cavitation cut-off time".into(),
-        source: cutoff.source(),
-        computed: t_cut,
-        reference: cutoff.si(1e-3),
-        unit: "s".into(),
-        tolerance: cutoff.tolerance(1e-3),
         claim: Some(Claim::new(
             "Sec. 3.1",
             "The change in the behavior of the plate caused by cavitation can be clearly observed when the pressure has been cut-off at about 1.4 ms",
         )),
-        ..Check::default()
+        ..cutoff.check("DAA1 cavitation cut-off time", t_cut, "s", 1e-3)
     });
     let tau = wave.decay_time_s();
     let psi = paper::RIGID_PLATE_WATER.fsi_parameter(tau, ms);
     checks.add(Kind::Reproduction, "prose/taylor_cavitation_time", Check {
-        name: "Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)".into(),
-        source: taylor_time.source(),
-        computed: cavitation_time_s(tau, psi),
-        reference: taylor_time.si(1e-6),
-        unit: "s".into(),
-        tolerance: taylor_time.tolerance(1e-6),
         claim: Some(Claim::new(
             "Sec. 3.1",
             "which is approximately the same as the first appearance of cavitation on the fluid-structure interface",
         )),
-        ..Check::default()
+        ..taylor_time.check("Taylor cavitation time tau_c = tau ln(psi)/(psi - 1)", cavitation_time_s(tau, psi), "s", 1e-6)
     });
     let p0 = wave.peak_pressure_pa();
     let daa1_v = history_curve(nsfd_cav, |s| s.v_m_per_s);

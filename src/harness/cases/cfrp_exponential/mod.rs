@@ -230,36 +230,14 @@ fn prose_checks(prose: &Prose, m: &Measures, checks: &mut CheckList) -> Result<(
     checks.add(
         Kind::Reproduction,
         "prose/cfrp_t0",
-        Check {
-            name: "T0 = 1/(4 f0)".into(),
-            source: t0_stated.source(),
-            computed: t0,
-            reference: t0_stated.si(1e-6),
-            unit: "s".into(),
-            tolerance: t0_stated.tolerance(1e-6),
-            ..Check::default()
-        },
+        t0_stated.check("T0 = 1/(4 f0)", t0, "s", 1e-6),
     );
     checks.add(
         Kind::Reproduction,
         "prose/cfrp_tau_over_t0",
-        Check {
-            name: "tau/T0".into(),
-            source: ratio_stated.source(),
-            computed: tau / t0,
-            reference: ratio_stated.si(1.0),
-            unit: "1".into(),
-            tolerance: ratio_stated.tolerance(1.0),
-            ..Check::default()
-        },
+        ratio_stated.check("tau/T0", tau / t0, "1", 1.0),
     );
     checks.add(Kind::Reproduction, "prose/cfrp_peak_deflection_time", Check {
-        name: "time of peak central deflection (Greenspon)".into(),
-        source: peak_time.source(),
-        computed: t_orig,
-        reference: peak_time.si(1e-3),
-        unit: "s".into(),
-        tolerance: peak_time.tolerance(1e-3),
         expected: Expected::KnownDiscrepancy {
             cause: format!(
                 "our peak is at {} ms, {:.0} % later than \"about 0.32 ms\": every evaluated reading of the plate (stacking, K23, f(a/b)) leaves the fundamental within 0.1 % of Table 3, so the stated time is most likely read coarsely off Fig. 5(a); it rounds to {} ms",
@@ -277,7 +255,7 @@ fn prose_checks(prose: &Prose, m: &Measures, checks: &mut CheckList) -> Result<(
             "Sec. 3.3",
             "the peak deflection of the proposed analytical DAA-based approach is found to be about 0.32 ms",
         )),
-        ..Check::default()
+        ..peak_time.check("time of peak central deflection (Greenspon)", t_orig, "s", 1e-3)
     });
     Ok(())
 }
