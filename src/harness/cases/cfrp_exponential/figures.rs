@@ -7,55 +7,57 @@ use super::*;
 pub(super) fn figures(r: &Runs, p0: f64) -> (Vec<Figure>, Vec<(FigureSlot, Curve)>) {
     let (original, improved, taylor1d, taylor2d) =
         (&r.original, &r.improved, &r.taylor1d, &r.taylor2d);
+    // A panel of `histories`, each labelled, at `value` of a sample.
+    let panel = |title: &str,
+                 y_label: &str,
+                 histories: &[(&str, &History)],
+                 value: &dyn Fn(&crate::simulate::Sample) -> f64| Panel {
+        title: title.into(),
+        x_label: "t [ms]".into(),
+        y_label: y_label.into(),
+        series: histories
+            .iter()
+            .map(|(label, h)| history_series(label, h, value))
+            .collect(),
+    };
+    let fig5_runs = [
+        ("DAA1 (NSFD), Greenspon, 144 modes", original),
+        ("Taylor 1D rigid", taylor1d),
+        ("Taylor 2D", taylor2d),
+    ];
+    let fig6_runs = [
+        ("original added mass, Eq. (26)", original),
+        ("improved added mass, Eq. (28)", improved),
+    ];
+    let deflection_mm = |s: &crate::simulate::Sample| s.w_m * 1e3;
+    let pressure = |s: &crate::simulate::Sample| s.p_total_pa / p0;
     let fig5 = vec![
-        Panel {
-            title: "Fig. 5(a) central deflection".into(),
-            x_label: "t [ms]".into(),
-            y_label: "w [mm]".into(),
-            series: vec![
-                history_series("DAA1 (NSFD), Greenspon, 144 modes", original, |s| {
-                    s.w_m * 1e3
-                }),
-                history_series("Taylor 1D rigid", taylor1d, |s| s.w_m * 1e3),
-                history_series("Taylor 2D", taylor2d, |s| s.w_m * 1e3),
-            ],
-        },
-        Panel {
-            title: "Fig. 5(b) normalized total pressure".into(),
-            x_label: "t [ms]".into(),
-            y_label: "P_tot/P0 [-]".into(),
-            series: vec![
-                history_series("DAA1 (NSFD), Greenspon, 144 modes", original, |s| {
-                    s.p_total_pa / p0
-                }),
-                history_series("Taylor 1D rigid", taylor1d, |s| s.p_total_pa / p0),
-                history_series("Taylor 2D", taylor2d, |s| s.p_total_pa / p0),
-            ],
-        },
+        panel(
+            "Fig. 5(a) central deflection",
+            "w [mm]",
+            &fig5_runs,
+            &deflection_mm,
+        ),
+        panel(
+            "Fig. 5(b) normalized total pressure",
+            "P_tot/P0 [-]",
+            &fig5_runs,
+            &pressure,
+        ),
     ];
     let fig6 = vec![
-        Panel {
-            title: "Fig. 6(a) central deflection".into(),
-            x_label: "t [ms]".into(),
-            y_label: "w [mm]".into(),
-            series: vec![
-                history_series("original added mass, Eq. (26)", original, |s| s.w_m * 1e3),
-                history_series("improved added mass, Eq. (28)", improved, |s| s.w_m * 1e3),
-            ],
-        },
-        Panel {
-            title: "Fig. 6(b) normalized total pressure".into(),
-            x_label: "t [ms]".into(),
-            y_label: "P_tot/P0 [-]".into(),
-            series: vec![
-                history_series("original added mass, Eq. (26)", original, |s| {
-                    s.p_total_pa / p0
-                }),
-                history_series("improved added mass, Eq. (28)", improved, |s| {
-                    s.p_total_pa / p0
-                }),
-            ],
-        },
+        panel(
+            "Fig. 6(a) central deflection",
+            "w [mm]",
+            &fig6_runs,
+            &deflection_mm,
+        ),
+        panel(
+            "Fig. 6(b) normalized total pressure",
+            "P_tot/P0 [-]",
+            &fig6_runs,
+            &pressure,
+        ),
     ];
     let stress_series = |k: usize, label: &str| Series {
         label: label.into(),
