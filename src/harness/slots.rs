@@ -19,6 +19,17 @@ pub struct FigureSlot {
     pub stem: &'static str,
 }
 
+impl FigureSlot {
+    /// The slot of `curve` in `figure`, digitized as `reference/digitized/{stem}.csv`.
+    pub const fn new(figure: &'static str, curve: &'static str, stem: &'static str) -> Self {
+        FigureSlot {
+            figure,
+            curve,
+            stem,
+        }
+    }
+}
+
 /// Validation tolerance against LS-DYNA/USA: the paper's "reasonable accuracy if applied in the
 /// valid region (with discrepancy < ±15% compared to numerical model involving DAA1)", Sec. 6.
 pub const LSDYNA_REL_TOL: f64 = 0.15;

@@ -24,16 +24,16 @@ use crate::simulate::{simulate, solver};
 
 /// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
 const SLOTS: [FigureSlot; 2] = [
-    FigureSlot {
-        figure: "Fig. 9(a)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation, w_max/h vs P0 [Pa]",
-        stem: "fig9a_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 9(b)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation, strain energy [J] vs I0 [N·s/m²]",
-        stem: "fig9b_lsdyna",
-    },
+    FigureSlot::new(
+        "Fig. 9(a)",
+        "LS-DYNA/USA (DAA1) without cavitation, w_max/h vs P0 [Pa]",
+        "fig9a_lsdyna",
+    ),
+    FigureSlot::new(
+        "Fig. 9(b)",
+        "LS-DYNA/USA (DAA1) without cavitation, strain energy [J] vs I0 [N·s/m²]",
+        "fig9b_lsdyna",
+    ),
 ];
 
 pub const NAME: &str = "impulse_sweep";

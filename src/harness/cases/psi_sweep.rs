@@ -29,16 +29,16 @@ use crate::simulate::{simulate, solver};
 
 /// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
 const SLOTS: [FigureSlot; 2] = [
-    FigureSlot {
-        figure: "Fig. 10",
-        curve: "LS-DYNA/USA (DAA1) without cavitation, ŵ vs τ/T0",
-        stem: "fig10_lsdyna_no_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 10",
-        curve: "LS-DYNA/USA (DAA1) with cavitation, ŵ vs τ/T0",
-        stem: "fig10_lsdyna_cavitation",
-    },
+    FigureSlot::new(
+        "Fig. 10",
+        "LS-DYNA/USA (DAA1) without cavitation, ŵ vs τ/T0",
+        "fig10_lsdyna_no_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 10",
+        "LS-DYNA/USA (DAA1) with cavitation, ŵ vs τ/T0",
+        "fig10_lsdyna_cavitation",
+    ),
 ];
 
 pub const NAME: &str = "psi_sweep";

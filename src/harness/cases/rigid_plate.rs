@@ -27,46 +27,46 @@ use crate::simulate::{History, Sample, simulate, solver};
 
 /// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
 const SLOTS: [FigureSlot; 8] = [
-    FigureSlot {
-        figure: "Fig. 3(a)",
-        curve: "LS-DYNA/USA (DAA1) with cavitation",
-        stem: "fig3a_lsdyna_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(a)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation",
-        stem: "fig3a_lsdyna_no_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(b)",
-        curve: "LS-DYNA/USA (DAA1) with cavitation",
-        stem: "fig3b_lsdyna_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(b)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation",
-        stem: "fig3b_lsdyna_no_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(c)",
-        curve: "LS-DYNA/USA (DAA1) with cavitation",
-        stem: "fig3c_lsdyna_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(c)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation",
-        stem: "fig3c_lsdyna_no_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(d)",
-        curve: "LS-DYNA/USA (DAA1) with cavitation",
-        stem: "fig3d_lsdyna_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 3(d)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation",
-        stem: "fig3d_lsdyna_no_cavitation",
-    },
+    FigureSlot::new(
+        "Fig. 3(a)",
+        "LS-DYNA/USA (DAA1) with cavitation",
+        "fig3a_lsdyna_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(a)",
+        "LS-DYNA/USA (DAA1) without cavitation",
+        "fig3a_lsdyna_no_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(b)",
+        "LS-DYNA/USA (DAA1) with cavitation",
+        "fig3b_lsdyna_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(b)",
+        "LS-DYNA/USA (DAA1) without cavitation",
+        "fig3b_lsdyna_no_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(c)",
+        "LS-DYNA/USA (DAA1) with cavitation",
+        "fig3c_lsdyna_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(c)",
+        "LS-DYNA/USA (DAA1) without cavitation",
+        "fig3c_lsdyna_no_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(d)",
+        "LS-DYNA/USA (DAA1) with cavitation",
+        "fig3d_lsdyna_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 3(d)",
+        "LS-DYNA/USA (DAA1) without cavitation",
+        "fig3d_lsdyna_no_cavitation",
+    ),
 ];
 
 pub const NAME: &str = "rigid_plate";

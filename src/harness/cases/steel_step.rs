@@ -25,26 +25,10 @@ use crate::simulate::{History, Sample, simulate, solver};
 
 /// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
 const SLOTS: [FigureSlot; 4] = [
-    FigureSlot {
-        figure: "Fig. 4(a)",
-        curve: "LS-DYNA/USA (DAA1)",
-        stem: "fig4a_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 4(b)",
-        curve: "LS-DYNA/USA (DAA1)",
-        stem: "fig4b_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 4(c)",
-        curve: "LS-DYNA/USA (DAA1)",
-        stem: "fig4c_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 4(d)",
-        curve: "LS-DYNA/USA (DAA1)",
-        stem: "fig4d_lsdyna",
-    },
+    FigureSlot::new("Fig. 4(a)", "LS-DYNA/USA (DAA1)", "fig4a_lsdyna"),
+    FigureSlot::new("Fig. 4(b)", "LS-DYNA/USA (DAA1)", "fig4b_lsdyna"),
+    FigureSlot::new("Fig. 4(c)", "LS-DYNA/USA (DAA1)", "fig4c_lsdyna"),
+    FigureSlot::new("Fig. 4(d)", "LS-DYNA/USA (DAA1)", "fig4d_lsdyna"),
 ];
 
 pub const NAME: &str = "steel_step";

@@ -23,16 +23,16 @@ use crate::simulate::{simulate, solver};
 
 /// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
 const SLOTS: [FigureSlot; 2] = [
-    FigureSlot {
-        figure: "Fig. 8(a)",
-        curve: "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
-        stem: "fig8a_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 8(b)",
-        curve: "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
-        stem: "fig8b_lsdyna",
-    },
+    FigureSlot::new(
+        "Fig. 8(a)",
+        "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
+        "fig8a_lsdyna",
+    ),
+    FigureSlot::new(
+        "Fig. 8(b)",
+        "LS-DYNA/USA (DAA1) w_max/h vs P0 [Pa]",
+        "fig8b_lsdyna",
+    ),
 ];
 
 pub const NAME: &str = "step_sweep";

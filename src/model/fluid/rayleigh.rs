@@ -280,12 +280,7 @@ pub fn diagonal_added_mass(fluid: &Fluid, basis: &Basis, modes: &[Mode]) -> Vec<
 /// run for minutes, with the estimate in the message.
 pub fn work_estimate(modes: &[Mode], whole: bool) -> f64 {
     let (nx, ny) = cells_for(modes);
-    let count = |v: Vec<u32>| {
-        let mut v = v;
-        v.sort_unstable();
-        v.dedup();
-        v.len() as f64
-    };
+    let count = distinct_count;
     let xs = count(modes.iter().map(|m| m.m).collect());
     let n = modes.len() as f64;
     let (x_pairs, entries) = if whole {
@@ -294,6 +289,13 @@ pub fn work_estimate(modes: &[Mode], whole: bool) -> f64 {
         (xs, n)
     };
     1.3 * (x_pairs * nx as f64 * ny as f64 + entries * ny as f64 + (nx * ny) as f64 * 30.0)
+}
+
+/// How many distinct mode numbers `numbers` holds.
+fn distinct_count(mut numbers: Vec<u32>) -> f64 {
+    numbers.sort_unstable();
+    numbers.dedup();
+    numbers.len() as f64
 }
 
 /// Bytes the finest grid takes while [`modal_added_mass`] (`whole`) or [`diagonal_added_mass`]
@@ -306,12 +308,7 @@ pub fn work_estimate(modes: &[Mode], whole: bool) -> f64 {
 /// base, against 22 MB.
 pub fn memory_estimate_bytes(modes: &[Mode], whole: bool) -> f64 {
     let (nx, ny) = cells_for(modes);
-    let distinct = |v: Vec<u32>| {
-        let mut v = v;
-        v.sort_unstable();
-        v.dedup();
-        v.len() as f64
-    };
+    let distinct = distinct_count;
     let (xs, ys) = (
         distinct(modes.iter().map(|m| m.m).collect()),
         distinct(modes.iter().map(|m| m.n).collect()),

@@ -50,41 +50,25 @@ const COARSE_MODES: u32 = 6;
 
 /// The digitized LS-DYNA/USA curves this case compares with, in the order of its curves.
 const SLOTS: [FigureSlot; 7] = [
-    FigureSlot {
-        figure: "Fig. 5(a)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation",
-        stem: "fig5a_lsdyna_no_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 5(a)",
-        curve: "LS-DYNA/USA (DAA1) with cavitation",
-        stem: "fig5a_lsdyna_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 5(b)",
-        curve: "LS-DYNA/USA (DAA1) without cavitation",
-        stem: "fig5b_lsdyna_no_cavitation",
-    },
-    FigureSlot {
-        figure: "Fig. 6(a)",
-        curve: "LS-DYNA/USA (DAA1)",
-        stem: "fig6a_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 6(b)",
-        curve: "LS-DYNA/USA (DAA1)",
-        stem: "fig6b_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 11(b)",
-        curve: "LS-DYNA/USA (DAA1) σ11",
-        stem: "fig11b_lsdyna",
-    },
-    FigureSlot {
-        figure: "Fig. 11(c)",
-        curve: "LS-DYNA/USA (DAA1) σ22",
-        stem: "fig11c_lsdyna",
-    },
+    FigureSlot::new(
+        "Fig. 5(a)",
+        "LS-DYNA/USA (DAA1) without cavitation",
+        "fig5a_lsdyna_no_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 5(a)",
+        "LS-DYNA/USA (DAA1) with cavitation",
+        "fig5a_lsdyna_cavitation",
+    ),
+    FigureSlot::new(
+        "Fig. 5(b)",
+        "LS-DYNA/USA (DAA1) without cavitation",
+        "fig5b_lsdyna_no_cavitation",
+    ),
+    FigureSlot::new("Fig. 6(a)", "LS-DYNA/USA (DAA1)", "fig6a_lsdyna"),
+    FigureSlot::new("Fig. 6(b)", "LS-DYNA/USA (DAA1)", "fig6b_lsdyna"),
+    FigureSlot::new("Fig. 11(b)", "LS-DYNA/USA (DAA1) σ11", "fig11b_lsdyna"),
+    FigureSlot::new("Fig. 11(c)", "LS-DYNA/USA (DAA1) σ22", "fig11c_lsdyna"),
 ];
 
 fn run_nsfd(system: &ModalSystem, probes: &[Vec<f64>]) -> Result<History, HarnessError> {
