@@ -10,7 +10,7 @@ use std::thread::{Scope, ScopedJoinHandle};
 /// Start a scoped worker thread, as [`std::thread::Builder::spawn_scoped`] does. The one place
 /// the crate starts its workers (this map and the blocked step loops of
 /// `src/simulate/blocked.rs`), so that a failed start can be injected in tests
-/// ([`refuse_spawns_on_this_thread`]).
+/// (`refuse_spawns_on_this_thread`, a test-only hook).
 pub fn spawn_scoped<'scope, 'env, F, T>(
     scope: &'scope Scope<'scope, 'env>,
     f: F,

@@ -6,8 +6,8 @@ use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// The membrane's synthesis from the Airy coefficients F (even p × even q) at a set of points
-/// (x_i) × (y_j): Nx = [cos]ₓ·F·[−q² cos]_y, Ny = [−p² cos]ₓ·F·[cos]_y,
-/// Nxy = [−p sin]ₓ·F·[q sin]_y (wavenumbers pπ/a, qπ/b), plus the uniform (Nx0, Ny0).
+/// (x_i) × (y_j): Nx = \[cos\]ₓ·F·\[−q² cos\]_y, Ny = \[−p² cos\]ₓ·F·\[cos\]_y,
+/// Nxy = \[−p sin\]ₓ·F·\[q sin\]_y (wavenumbers pπ/a, qπ/b), plus the uniform (Nx0, Ny0).
 #[derive(Debug, Clone)]
 pub struct ForceTables {
     cos_px: DMatrix<f64>,

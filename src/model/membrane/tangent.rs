@@ -135,7 +135,7 @@ impl VonKarman {
     }
 
     /// The largest slope |∇w| = √(w,x² + w,y²) over the grid \[rad\] of the displacement
-    /// `w_m` (the rotation of the moderate-rotation bound [`MODERATE_ROTATION_LIMIT_RAD`]).
+    /// `w_m` (the rotation of the moderate-rotation bound [`super::MODERATE_ROTATION_LIMIT_RAD`]).
     pub fn largest_slope_rad(&self, w_m: &[f64]) -> f64 {
         self.largest_slope_into(w_m, &mut self.workspace())
     }

@@ -167,7 +167,7 @@ pub enum StressFieldError {
 
 impl StressField {
     /// The field of `plate` with the odd modes `per_direction` × `per_direction`
-    /// ([`odd_modes`], the order of the run's W), judged by `verdict`; in large deflection
+    /// ([`Plate::modes`], the order of the run's W), judged by `verdict`; in large deflection
     /// `membrane` is the run's von Kármán membrane (of the same plate and modes).
     pub fn new(
         plate: &Plate,
