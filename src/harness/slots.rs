@@ -20,7 +20,8 @@ pub struct FigureSlot {
 }
 
 impl FigureSlot {
-    /// The slot of `curve` in `figure`, digitized as `reference/digitized/{stem}.csv`.
+    /// The slot of `curve` in `figure`, its digitization under `reference/digitized/` named by
+    /// `stem`.
     pub const fn new(figure: &'static str, curve: &'static str, stem: &'static str) -> Self {
         FigureSlot {
             figure,
