@@ -25,7 +25,7 @@ pub const CSV_APPROACH_COLUMNS: &str = "approach,model_spread";
 pub const CSV_AUTO_STEP_COLUMN: &str = "time_step_s";
 
 impl SweepPoint {
-    /// The `invalid_reason` cell ([`InvalidReason::label`]; "large_rotation" in place of
+    /// The `invalid_reason` cell ([`super::validity::InvalidReason::label`]; "large_rotation" in place of
     /// "large_deflection" for a large-deflection point), empty when valid.
     pub fn invalid_label(&self) -> String {
         self.invalid_reason

@@ -80,9 +80,9 @@ pub struct SweepInputs<'a> {
     pub added_mass: AddedMassModel,
     pub solver: Solver,
     pub constants: SimilitudeConstants,
-    /// The plate set in an infinite rigid baffle ([`ModalSystem::baffled`]).
+    /// The plate set in an infinite rigid baffle ([`crate::model::daa1::ModalSystem::baffled`]).
     pub baffle: bool,
-    /// The von Kármán membrane with these in-plane edges ([`ModalSystem::with_membrane`]);
+    /// The von Kármán membrane with these in-plane edges ([`crate::model::daa1::ModalSystem::with_membrane`]);
     /// `None`: the paper's linear model.
     pub large_deflection: Option<crate::model::membrane::InplaneEdges>,
     /// How the stresses are judged, when the material's strengths are given (a verdict at every
