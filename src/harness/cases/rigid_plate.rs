@@ -216,7 +216,7 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
     let p0 = wave.peak_pressure_pa();
     let psi = paper::RIGID_PLATE_WATER.fsi_parameter(wave.decay_time_s(), ms);
     let t_cut = nsfd_cav.first_cavitation_s.unwrap_or(f64::NAN);
-    let parting_notes = prose_checks(&prose, &r, &mut checks)?;
+    let parting_notes = prose_checks(&prose, &cutoff, &r, &mut checks)?;
     scheme_checks(&r, &mut checks);
     piston_check(&prose, &mut checks)?;
     let daa1_v = history_curve(nsfd_cav, |s| s.v_m_per_s);
@@ -334,14 +334,14 @@ impl RigidRuns {
     }
 }
 
-/// The stated cut-off and Taylor times, and Taylor's velocity parting from DAA1; returns the
+/// The stated cut-off time (`cutoff`, which also gates the spring reading) and Taylor time, and Taylor's velocity parting from DAA1; returns the
 /// notes of the pressure's and acceleration's parting.
 fn prose_checks(
     prose: &Prose,
+    cutoff: &ProseValue,
     r: &RigidRuns,
     checks: &mut CheckList,
 ) -> Result<[String; 2], HarnessError> {
-    let cutoff = prose.get("rigid_cavitation_cutoff_time")?;
     let taylor_time = prose.get("rigid_taylor_agreement_time")?;
     let (nsfd_cav, taylor) = (&r.nsfd_cav, &r.taylor);
     let wave = paper::rigid_plate_wave();

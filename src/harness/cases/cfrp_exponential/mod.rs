@@ -7,7 +7,7 @@ use crate::harness::HarnessError;
 use crate::harness::added_mass_study::{TABLE_NOTE, added_mass_study};
 use crate::harness::claims::{Claim, Untestable};
 use crate::harness::compare::{Check, CheckList, Expected, Kind, Relation, Tolerance};
-use crate::harness::curves::{Curve, high_frequency_rms, history_curve, metrics};
+use crate::harness::curves::{Curve, CurveMetrics, high_frequency_rms, history_curve, metrics};
 use crate::harness::figure::{Figure, Panel, Series, history_series};
 use crate::harness::parting::{parting_check, parting_times};
 use crate::harness::prose::Prose;
@@ -146,6 +146,11 @@ struct Measures {
     pressure_parting: Vec<Option<f64>>,
     /// `simulate`'s warning of the negative total pressure.
     suction: Option<String>,
+    /// Sprague–Geers metrics of the improved against the original deflection history.
+    improved_against_original: CurveMetrics,
+    /// The fundamental's areal added mass \[kg/m²\]: Greenspon's Eq. (26) and the exact one.
+    greenspon_11_kg_per_m2: f64,
+    exact_11_kg_per_m2: f64,
 }
 
 pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
@@ -173,6 +178,12 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         hf_impr: 0.0,
         pressure_parting: Vec::new(),
         suction: None,
+        improved_against_original: metrics(
+            &history_curve(&r.original, |s| s.w_m),
+            &history_curve(&r.improved, |s| s.w_m),
+        ),
+        greenspon_11_kg_per_m2: fundamental_added_mass(&plate, AddedMassModel::Greenspon),
+        exact_11_kg_per_m2: fundamental_added_mass(&plate, AddedMassModel::Rayleigh),
     };
     prose_checks(&prose, &m, &mut checks)?;
     m.pressure_parting = taylor_parting(&prose, &r, m.p0, &mut checks)?;
@@ -194,15 +205,12 @@ pub fn run(store: &ReferenceStore) -> Result<CaseOutput, HarnessError> {
         2,
     ));
     let slot_table = figure_slot_checks(store, &slots, &mut checks)?;
-    Ok(output(
-        &plate,
-        &r,
-        &m,
-        &added_mass,
-        checks,
-        figures,
-        slot_table,
-    ))
+    Ok(output(&r, &m, &added_mass, checks, figures, slot_table))
+}
+
+/// The areal added mass of mode (1, 1) in sea water \[kg/m²\] by `model`.
+fn fundamental_added_mass(plate: &crate::model::plate::Plate, model: AddedMassModel) -> f64 {
+    plate.added_mass_kg_per_m2(&Fluid::SEA_WATER, Mode { m: 1, n: 1 }, model)
 }
 
 /// The stated T0, τ/T0 and the time of the peak deflection.

@@ -6,7 +6,6 @@ use crate::harness::added_mass_study::AddedMassStudy;
 
 /// The case's output from its runs, measures, checks and figures.
 pub(super) fn output(
-    plate: &crate::model::plate::Plate,
     r: &Runs,
     m: &Measures,
     added_mass: &AddedMassStudy,
@@ -14,15 +13,10 @@ pub(super) fn output(
     figures: Vec<Figure>,
     slot_table: Table,
 ) -> CaseOutput {
-    let fundamental = Mode { m: 1, n: 1 };
-    let greenspon_11 =
-        plate.added_mass_kg_per_m2(&Fluid::SEA_WATER, fundamental, AddedMassModel::Greenspon);
-    let exact_11 =
-        plate.added_mass_kg_per_m2(&Fluid::SEA_WATER, fundamental, AddedMassModel::Rayleigh);
-
-    let sg = metrics(
-        &history_curve(&r.original, |s| s.w_m),
-        &history_curve(&r.improved, |s| s.w_m),
+    let (sg, greenspon_11, exact_11) = (
+        &m.improved_against_original,
+        m.greenspon_11_kg_per_m2,
+        m.exact_11_kg_per_m2,
     );
     let Measures {
         p0,
